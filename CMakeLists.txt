@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.22)
+project(setik VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SETIK_BUILD_TESTS "Build the test suite" ON)
+option(SETIK_BUILD_TOOLS "Build the setik command-line program" ON)
+option(SETIK_BUILD_BENCHMARKS "Build the Google Benchmark targets (KDL peer included)" ON)
+option(SETIK_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(SETIK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(SETIK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(console_bridge REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+# ---------------------------------------------------------------- library
+file(GLOB_RECURSE SETIK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(setik SHARED ${SETIK_SOURCES})
+add_library(setik::setik ALIAS setik)
+target_include_directories(setik PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(setik
+  PUBLIC Eigen3::Eigen
+  PRIVATE ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 ${console_bridge_LIBRARIES} yaml-cpp
+          ${OpenCV_LIBS} nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(setik SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${console_bridge_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_compile_options(setik PRIVATE -Wall -Wextra)
+set_target_properties(setik PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_compile_definitions(setik PRIVATE SETIK_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/setik")
+
+# ---------------------------------------------------------------- tools
+if(SETIK_BUILD_TOOLS)
+  find_package(CLI11 REQUIRED)
+  file(GLOB SETIK_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/*.cpp)
+  add_executable(setik_cli ${SETIK_TOOL_SOURCES})
+  set_target_properties(setik_cli PROPERTIES OUTPUT_NAME setik)
+  target_link_libraries(setik_cli PRIVATE setik CLI11::CLI11 nlohmann_json::nlohmann_json
+                        ${OpenCV_LIBS} yaml-cpp Threads::Threads)
+  target_include_directories(setik_cli SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_options(setik_cli PRIVATE -Wall -Wextra)
+  install(TARGETS setik_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# ---------------------------------------------------------------- install + package
+include(CMakePackageConfigHelpers)
+install(TARGETS setik EXPORT setikTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/setik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY robots scenarios python DESTINATION ${CMAKE_INSTALL_DATADIR}/setik)
+install(EXPORT setikTargets NAMESPACE setik:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/setik)
+configure_package_config_file(cmake/setikConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/setikConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/setik)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/setikConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/setikConfig.cmake ${PROJECT_BINARY_DIR}/setikConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/setik)
+
+# ---------------------------------------------------------------- tests, benchmarks, fuzzers
+if(SETIK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SETIK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(SETIK_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

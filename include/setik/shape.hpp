@@ -1,0 +1,35 @@
+#pragma once
+// Primitive solid shapes used for collision/visual geometry, the self-filter, and the
+// simulated scene. All dimensions in [m]; a shape's frame S is centred on the shape.
+#include <Eigen/Geometry>
+
+namespace setik {
+
+enum class ShapeType { Box, Sphere, Cylinder, Capsule };
+
+struct Shape {
+  ShapeType type = ShapeType::Sphere;
+  // Box: full edge lengths (x, y, z) of the box.
+  Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();
+  // Sphere, cylinder, capsule: radius [m].
+  double radius_m = 0.0;
+  // Cylinder: full length along the shape's z axis; capsule: length of the segment between the
+  // two hemisphere centres (along z), so the capsule's total length is length_m + 2 radius_m.
+  double length_m = 0.0;
+  // Pose of the shape frame S in its parent frame (a link frame, or the world).
+  Eigen::Isometry3d X_parent_shape = Eigen::Isometry3d::Identity();
+
+  static Shape box(const Eigen::Vector3d& size_m,
+                   const Eigen::Isometry3d& X = Eigen::Isometry3d::Identity());
+  static Shape sphere(double radius_m, const Eigen::Isometry3d& X = Eigen::Isometry3d::Identity());
+  static Shape cylinder(double radius_m, double length_m,
+                        const Eigen::Isometry3d& X = Eigen::Isometry3d::Identity());
+  static Shape capsule(double radius_m, double length_m,
+                       const Eigen::Isometry3d& X = Eigen::Isometry3d::Identity());
+
+  // The shape grown by a scale factor about its centre and then by a padding on every surface
+  // [m], as realtime_urdf_filter inflates robot geometry.
+  Shape inflated(double scale, double padding_m) const;
+};
+
+}  // namespace setik

@@ -1,0 +1,286 @@
+#include "setik/robot_model.hpp"
+
+#include <console_bridge/console.h>
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <urdf_parser/urdf_parser.h>
+
+#include "setik/error.hpp"
+
+namespace setik {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Collects urdfdom's console_bridge messages so that they end up in our error message instead
+// of being printed to the terminal.
+class CapturingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
+      if (!messages.empty()) messages += "; ";
+      messages += text;
+    }
+  }
+  std::string messages;
+};
+
+std::mutex& parserMutex() {
+  static std::mutex m;
+  return m;
+}
+
+Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  X.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return X;
+}
+
+std::optional<Shape> toShape(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin) {
+  if (!g) return std::nullopt;
+  const Eigen::Isometry3d X = toIsometry(origin);
+  switch (g->type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(*g);
+      return Shape::box(Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z), X);
+    }
+    case urdf::Geometry::SPHERE:
+      return Shape::sphere(static_cast<const urdf::Sphere&>(*g).radius, X);
+    case urdf::Geometry::CYLINDER: {
+      const auto& c = static_cast<const urdf::Cylinder&>(*g);
+      return Shape::cylinder(c.radius, c.length, X);
+    }
+    default:
+      return std::nullopt;  // meshes: not used by setik's primitive-based geometry
+  }
+}
+
+template <class Elements>
+std::vector<Shape> shapesOf(const Elements& elements) {
+  std::vector<Shape> out;
+  for (const auto& e : elements) {
+    if (!e) continue;
+    if (auto s = toShape(e->geometry, e->origin)) out.push_back(*s);
+  }
+  return out;
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+void collectLeaves(const urdf::LinkConstSharedPtr& link, std::vector<std::string>& leaves) {
+  if (link->child_links.empty()) {
+    leaves.push_back(link->name);
+    return;
+  }
+  for (const auto& c : link->child_links) collectLeaves(c, leaves);
+}
+
+void requireFinite(const std::string& source, const std::string& what, double v) {
+  if (!std::isfinite(v)) throw Error(source, what, "is not a finite number");
+}
+
+}  // namespace
+
+const char* toString(JointType type) {
+  switch (type) {
+    case JointType::Fixed: return "fixed";
+    case JointType::Revolute: return "revolute";
+    case JointType::Continuous: return "continuous";
+    case JointType::Prismatic: return "prismatic";
+  }
+  return "unknown";
+}
+
+RobotModel RobotModel::fromUrdfFile(const std::string& path, const std::string& base,
+                                    const std::string& tip) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path, "", "cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return fromUrdfString(ss.str(), path, base, tip);
+}
+
+RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string& source,
+                                      const std::string& base, const std::string& tip) {
+  if (xml.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(source, "", "file is empty");
+  if (xml.find('\0') != std::string::npos) throw Error(source, "", "binary data, not a URDF XML file");
+  {
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+      throw Error(source, "", std::string("malformed XML at line ") +
+                                  std::to_string(doc.ErrorLineNum()) + ": " + doc.ErrorStr());
+    }
+    const auto* root = doc.RootElement();
+    if (!root || std::string(root->Name()) != "robot") {
+      throw Error(source, "", std::string("not a URDF: root element is <") +
+                                  (root ? root->Name() : "") + ">, expected <robot>");
+    }
+  }
+
+  urdf::ModelInterfaceSharedPtr urdf_model;
+  std::string parser_messages;
+  {
+    std::lock_guard<std::mutex> lock(parserMutex());
+    CapturingOutputHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    try {
+      urdf_model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      handler.messages += std::string(handler.messages.empty() ? "" : "; ") + e.what();
+    }
+    console_bridge::restorePreviousOutputHandler();
+    parser_messages = handler.messages;
+  }
+  if (!urdf_model) {
+    throw Error(source, "", "invalid URDF" + (parser_messages.empty() ? std::string() : ": " + parser_messages));
+  }
+
+  urdf::LinkConstSharedPtr base_link =
+      base.empty() ? urdf_model->getRoot() : urdf_model->getLink(base);
+  if (!base_link) throw Error(source, "base link", "no link named '" + base + "'");
+
+  urdf::LinkConstSharedPtr tip_link;
+  if (tip.empty()) {
+    std::vector<std::string> leaves;
+    collectLeaves(base_link, leaves);
+    if (leaves.size() != 1) {
+      throw Error(source, "tip link",
+                  "ambiguous: the tree below '" + base_link->name + "' has " +
+                      std::to_string(leaves.size()) + " leaves (" + joinNames(leaves) +
+                      "); choose one as the tip");
+    }
+    tip_link = urdf_model->getLink(leaves.front());
+  } else {
+    tip_link = urdf_model->getLink(tip);
+    if (!tip_link) throw Error(source, "tip link", "no link named '" + tip + "'");
+  }
+
+  // Walk from the tip up to the base.
+  std::vector<urdf::LinkConstSharedPtr> path;
+  for (auto l = tip_link; l; l = l->getParent()) {
+    path.push_back(l);
+    if (l->name == base_link->name) break;
+  }
+  if (path.back()->name != base_link->name) {
+    throw Error(source, "tip link",
+                "'" + tip_link->name + "' is not below base link '" + base_link->name + "'");
+  }
+  std::reverse(path.begin(), path.end());
+
+  std::vector<ChainLink> links;
+  std::vector<JointInfo> joints;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const auto& ul = *path[i];
+    ChainLink cl;
+    cl.name = ul.name;
+    cl.collision = shapesOf(ul.collision_array);
+    cl.visual = shapesOf(ul.visual_array);
+    if (ul.collision_array.empty() && ul.collision) cl.collision = shapesOf(std::vector{ul.collision});
+    if (ul.visual_array.empty() && ul.visual) cl.visual = shapesOf(std::vector{ul.visual});
+    if (i > 0) {
+      const auto& uj = *ul.parent_joint;
+      const std::string jfield = "joint '" + uj.name + "'";
+      cl.joint_name = uj.name;
+      cl.X_parent_joint = toIsometry(uj.parent_to_joint_origin_transform);
+      for (double v : {cl.X_parent_joint.translation().x(), cl.X_parent_joint.translation().y(),
+                       cl.X_parent_joint.translation().z()})
+        requireFinite(source, jfield + " origin", v);
+      switch (uj.type) {
+        case urdf::Joint::FIXED: cl.joint_type = JointType::Fixed; break;
+        case urdf::Joint::REVOLUTE: cl.joint_type = JointType::Revolute; break;
+        case urdf::Joint::CONTINUOUS: cl.joint_type = JointType::Continuous; break;
+        case urdf::Joint::PRISMATIC: cl.joint_type = JointType::Prismatic; break;
+        default:
+          throw Error(source, jfield, "unsupported joint type (only revolute, continuous, prismatic and fixed)");
+      }
+      if (cl.joint_type != JointType::Fixed) {
+        Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
+        if (!axis.allFinite() || axis.norm() < 1e-12)
+          throw Error(source, jfield + " axis", "must be a non-zero finite vector");
+        cl.axis_J = axis.normalized();
+        JointInfo ji;
+        ji.name = uj.name;
+        ji.type = cl.joint_type;
+        ji.link_index = static_cast<int>(i);
+        ji.lower = -kInf;
+        ji.upper = kInf;
+        ji.velocity = kInf;
+        if (uj.limits) {
+          if (cl.joint_type != JointType::Continuous) {
+            requireFinite(source, jfield + " limit lower", uj.limits->lower);
+            requireFinite(source, jfield + " limit upper", uj.limits->upper);
+            if (uj.limits->lower > uj.limits->upper)
+              throw Error(source, jfield + " limit", "lower is greater than upper");
+            ji.lower = uj.limits->lower;
+            ji.upper = uj.limits->upper;
+            ji.has_position_limits = true;
+          }
+          if (std::isnan(uj.limits->velocity) || uj.limits->velocity < 0)
+            throw Error(source, jfield + " limit velocity", "must be a non-negative number");
+          if (uj.limits->velocity > 0) ji.velocity = uj.limits->velocity;
+        } else if (cl.joint_type != JointType::Continuous) {
+          throw Error(source, jfield, "a revolute or prismatic joint needs a <limit>");
+        }
+        cl.joint_index = static_cast<int>(joints.size());
+        joints.push_back(ji);
+      }
+    }
+    links.push_back(std::move(cl));
+  }
+  return RobotModel(urdf_model->getName(), std::move(links), std::move(joints));
+}
+
+RobotModel::RobotModel(std::string name, std::vector<ChainLink> links, std::vector<JointInfo> joints)
+    : name_(std::move(name)), links_(std::move(links)), joints_(std::move(joints)) {
+  if (links_.empty()) throw Error("RobotModel", "links", "a chain needs at least one link");
+  const auto n = static_cast<Eigen::Index>(joints_.size());
+  lower_.resize(n);
+  upper_.resize(n);
+  velocity_.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    lower_[i] = joints_[static_cast<std::size_t>(i)].lower;
+    upper_[i] = joints_[static_cast<std::size_t>(i)].upper;
+    velocity_[i] = joints_[static_cast<std::size_t>(i)].velocity;
+  }
+}
+
+std::optional<int> RobotModel::findLink(std::string_view name) const {
+  for (std::size_t i = 0; i < links_.size(); ++i)
+    if (links_[i].name == name) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+int RobotModel::linkIndex(std::string_view name) const {
+  if (auto i = findLink(name)) return *i;
+  std::vector<std::string> names;
+  for (const auto& l : links_) names.push_back(l.name);
+  throw Error(name_, "link '" + std::string(name) + "'", "not on the chain (" + joinNames(names) + ")");
+}
+
+std::optional<int> RobotModel::findJoint(std::string_view name) const {
+  for (std::size_t i = 0; i < joints_.size(); ++i)
+    if (joints_[i].name == name) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+int RobotModel::jointIndex(std::string_view name) const {
+  if (auto i = findJoint(name)) return *i;
+  std::vector<std::string> names;
+  for (const auto& j : joints_) names.push_back(j.name);
+  throw Error(name_, "joint '" + std::string(name) + "'", "not a movable joint of the chain (" + joinNames(names) + ")");
+}
+
+}  // namespace setik

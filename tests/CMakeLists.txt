@@ -1,0 +1,43 @@
+find_package(GTest REQUIRED)
+find_package(orocos_kdl REQUIRED)
+# kdl_parser's CMake config drags in ROS tooling; its library and header are all we need.
+find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+include(GoogleTest)
+
+# Test data (URDFs, calibration files, images) live in tests/data; tests find it through
+# SETIK_TEST_DATA_DIR and the shipped robots/scenarios through SETIK_SOURCE_DIR.
+add_library(setik_test_support INTERFACE)
+target_compile_definitions(setik_test_support INTERFACE
+  SETIK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SETIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SETIK_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  SETIK_CLI="$<$<TARGET_EXISTS:setik_cli>:$<TARGET_FILE:setik_cli>>")
+target_link_libraries(setik_test_support INTERFACE setik GTest::gtest GTest::gtest_main GTest::gmock
+  ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(setik_test_support SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
+
+# One executable per tests/test_*.cpp, so that one broken test file does not hide the others.
+file(GLOB SETIK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${SETIK_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE setik_test_support)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  if(name MATCHES "kdl")
+    target_link_libraries(${name} PRIVATE ${KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES} tinyxml2::tinyxml2)
+    target_include_directories(${name} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  endif()
+  if(TARGET setik_cli)
+    add_dependencies(${name} setik_cli)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endforeach()
+
+# Tests that are scripts (package consumption, tools end to end).
+file(GLOB SETIK_SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/script_*.sh)
+foreach(script ${SETIK_SCRIPT_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME ${name} COMMAND bash ${script} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+    $<$<TARGET_EXISTS:setik_cli>:$<TARGET_FILE:setik_cli>>)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+endforeach()

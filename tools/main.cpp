@@ -1,0 +1,25 @@
+// setik — command-line front end of the setik library.
+#include <iostream>
+
+#include "commands.hpp"
+#include "setik/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"setik: set-based task-priority inverse kinematics with depth-camera safety"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "setik 0.1.0");
+  setik::cli::addInspect(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : setik::cli::kExitBadInput;
+  } catch (const setik::Error& e) {
+    std::cerr << "setik: error: " << e.what() << "\n";
+    return setik::cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "setik: error: " << e.what() << "\n";
+    return setik::cli::kExitFailure;
+  }
+  return setik::cli::exitCode();
+}
