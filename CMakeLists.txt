@@ -15,6 +15,11 @@ option(SETIK_BUILD_BENCHMARKS "Build the Google Benchmark targets (KDL peer incl
 option(SETIK_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(SETIK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+if(SETIK_BUILD_FUZZERS)
+  # Coverage instrumentation + ASan/UBSan for the library too, so the fuzzers see inside it.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(SETIK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

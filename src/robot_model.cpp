@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <urdf_parser/urdf_parser.h>
@@ -92,6 +93,47 @@ void requireFinite(const std::string& source, const std::string& what, double v)
   if (!std::isfinite(v)) throw Error(source, what, "is not a finite number");
 }
 
+// Checks that links and joints form one tree before urdfdom sees them: urdfdom's messages for
+// these cases are vague (and it leaks on some of its error paths).
+void checkTreeStructure(const tinyxml2::XMLElement& robot, const std::string& source) {
+  std::map<std::string, int> parents;  // link name -> number of parent joints
+  for (const auto* l = robot.FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    const char* name = l->Attribute("name");
+    if (!name || !*name) throw Error(source, "link (line " + std::to_string(l->GetLineNum()) + ")", "has no name");
+    if (!parents.emplace(name, 0).second) throw Error(source, std::string("link '") + name + "'", "is defined twice");
+  }
+  if (parents.empty()) throw Error(source, "", "the robot has no <link>");
+  std::map<std::string, std::string> parent_of;  // child link -> parent link
+  for (const auto* j = robot.FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const char* name = j->Attribute("name");
+    const std::string field = name ? std::string("joint '") + name + "'"
+                                   : "joint (line " + std::to_string(j->GetLineNum()) + ")";
+    if (!name || !*name) throw Error(source, field, "has no name");
+    const auto* p = j->FirstChildElement("parent");
+    const auto* c = j->FirstChildElement("child");
+    const char* pl = p ? p->Attribute("link") : nullptr;
+    const char* cl = c ? c->Attribute("link") : nullptr;
+    if (!pl || !cl) throw Error(source, field, "needs <parent link=...> and <child link=...>");
+    if (!parents.count(pl)) throw Error(source, field, std::string("parent link '") + pl + "' is not defined");
+    if (!parents.count(cl)) throw Error(source, field, std::string("child link '") + cl + "' is not defined");
+    if (++parents[cl] > 1) throw Error(source, field, std::string("link '") + cl + "' has more than one parent joint (a loop)");
+    parent_of[cl] = pl;
+  }
+  std::vector<std::string> roots;
+  for (const auto& [name, count] : parents)
+    if (count == 0) roots.push_back(name);
+  if (roots.size() != 1)
+    throw Error(source, "", roots.empty() ? "no root link: the joints form a loop"
+                                          : "more than one root link (" + joinNames(roots) + ")");
+  for (const auto& [child, unused] : parent_of) {  // every link must reach the root
+    std::string l = child;
+    for (std::size_t steps = 0; parent_of.count(l); ++steps) {
+      if (steps > parents.size()) throw Error(source, "link '" + child + "'", "is part of a kinematic loop");
+      l = parent_of[l];
+    }
+  }
+}
+
 }  // namespace
 
 const char* toString(JointType type) {
@@ -128,6 +170,7 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
       throw Error(source, "", std::string("not a URDF: root element is <") +
                                   (root ? root->Name() : "") + ">, expected <robot>");
     }
+    checkTreeStructure(*root, source);
   }
 
   urdf::ModelInterfaceSharedPtr urdf_model;
