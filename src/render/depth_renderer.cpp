@@ -1,0 +1,269 @@
+#include "setik/render/depth_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "setik/error.hpp"
+
+namespace setik {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Eigen::Vector3d boundingHalfExtents(const Shape& s) {
+  switch (s.type) {
+    case ShapeType::Box: return 0.5 * s.box_size_m.cwiseAbs();
+    case ShapeType::Sphere: return Eigen::Vector3d::Constant(s.radius_m);
+    case ShapeType::Cylinder: return {s.radius_m, s.radius_m, 0.5 * s.length_m};
+    case ShapeType::Capsule: return {s.radius_m, s.radius_m, 0.5 * s.length_m + s.radius_m};
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+bool sphereInterval(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double r, double& t0, double& t1) {
+  const double a = d.squaredNorm(), b = o.dot(d), c = o.squaredNorm() - r * r;
+  const double disc = b * b - a * c;
+  if (disc < 0 || a <= 0) return false;
+  const double s = std::sqrt(disc);
+  t0 = (-b - s) / a;
+  t1 = (-b + s) / a;
+  return t1 >= 0;
+}
+
+bool cylinderInterval(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double r, double hl,
+                      double& t0, double& t1) {
+  double s0 = -kInf, s1 = kInf;
+  const double a = d.x() * d.x() + d.y() * d.y();
+  const double b = o.x() * d.x() + o.y() * d.y();
+  const double c = o.x() * o.x() + o.y() * o.y() - r * r;
+  if (a < 1e-300) {
+    if (c > 0) return false;
+  } else {
+    const double disc = b * b - a * c;
+    if (disc < 0) return false;
+    const double s = std::sqrt(disc);
+    s0 = (-b - s) / a;
+    s1 = (-b + s) / a;
+  }
+  if (d.z() == 0.0) {
+    if (std::abs(o.z()) > hl) return false;
+  } else {
+    double z0 = (-hl - o.z()) / d.z(), z1 = (hl - o.z()) / d.z();
+    if (z0 > z1) std::swap(z0, z1);
+    s0 = std::max(s0, z0);
+    s1 = std::min(s1, z1);
+  }
+  if (s0 > s1 || s1 < 0) return false;
+  t0 = s0;
+  t1 = s1;
+  return true;
+}
+}  // namespace
+
+bool DepthRenderer::intersect(const Shape& shape, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                              double& t_in, double& t_out) {
+  switch (shape.type) {
+    case ShapeType::Box: {
+      double t0 = -kInf, t1 = kInf;
+      for (int i = 0; i < 3; ++i) {
+        const double h = 0.5 * std::abs(shape.box_size_m[i]);
+        if (d[i] == 0.0) {
+          if (std::abs(o[i]) > h) return false;
+          continue;
+        }
+        double a = (-h - o[i]) / d[i], b = (h - o[i]) / d[i];
+        if (a > b) std::swap(a, b);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+        if (t0 > t1) return false;
+      }
+      if (t1 < 0) return false;
+      t_in = t0;
+      t_out = t1;
+      return true;
+    }
+    case ShapeType::Sphere: return sphereInterval(o, d, shape.radius_m, t_in, t_out);
+    case ShapeType::Cylinder:
+      return cylinderInterval(o, d, shape.radius_m, 0.5 * shape.length_m, t_in, t_out);
+    case ShapeType::Capsule: {
+      // Convex union of the finite cylinder and the two end spheres: the ray's interval is
+      // the hull of the pieces' intervals.
+      const double hl = 0.5 * shape.length_m;
+      double lo = kInf, hi = -kInf, a, b;
+      if (cylinderInterval(o, d, shape.radius_m, hl, a, b)) lo = std::min(lo, a), hi = std::max(hi, b);
+      const Eigen::Vector3d e(0, 0, hl);
+      if (sphereInterval(o - e, d, shape.radius_m, a, b)) lo = std::min(lo, a), hi = std::max(hi, b);
+      if (sphereInterval(o + e, d, shape.radius_m, a, b)) lo = std::min(lo, a), hi = std::max(hi, b);
+      if (lo > hi) return false;
+      t_in = lo;
+      t_out = hi;
+      return true;
+    }
+  }
+  return false;
+}
+
+DepthRenderer::DepthRenderer(const CameraModel& camera, RenderOptions options)
+    : camera_(camera), options_(options) {
+  if (!(options_.near_clip_m > 0) || !std::isfinite(options_.near_clip_m))
+    throw Error("RenderOptions", "near_clip_m", "must be positive and finite");
+  if (!(options_.min_range_m >= 0) || !(options_.max_range_m > options_.min_range_m))
+    throw Error("RenderOptions", "min_range_m/max_range_m", "need 0 <= min_range_m < max_range_m");
+  depth_.resize(camera_.width(), camera_.height(), 0.0f);
+  if (options_.labels) labels_.resize(camera_.width(), camera_.height(), -1);
+  previous_ = {0, camera_.width() - 1, 0, camera_.height() - 1};
+}
+
+void DepthRenderer::grow(const Rect& r) {
+  if (r.empty()) return;
+  if (touched_.empty()) {
+    touched_ = r;
+    return;
+  }
+  touched_.u0 = std::min(touched_.u0, r.u0);
+  touched_.u1 = std::max(touched_.u1, r.u1);
+  touched_.v0 = std::min(touched_.v0, r.v0);
+  touched_.v1 = std::max(touched_.v1, r.v1);
+}
+
+void DepthRenderer::begin() {
+  // Clear what the last frame touched (everything after construction).
+  const Rect& p = previous_;
+  if (!p.empty()) {
+    for (int v = p.v0; v <= p.v1; ++v) {
+      std::fill(depth_.row(v) + p.u0, depth_.row(v) + p.u1 + 1, 0.0f);
+      if (options_.labels) std::fill(labels_.row(v) + p.u0, labels_.row(v) + p.u1 + 1, -1);
+    }
+  }
+  touched_ = {0, -1, 0, -1};
+  previous_ = {0, -1, 0, -1};
+}
+
+bool DepthRenderer::screenBounds(const Shape& shape, const Eigen::Isometry3d& X_CS, Rect& r) const {
+  const Eigen::Vector3d h = boundingHalfExtents(shape);
+  Eigen::Vector3d c[8];
+  for (int i = 0; i < 8; ++i)
+    c[i] = X_CS * Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+  const double zn = options_.near_clip_m;
+  double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
+  bool any = false;
+  auto add = [&](const Eigen::Vector3d& p) {
+    const double x = p.x() / p.z(), y = p.y() / p.z();
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    any = true;
+  };
+  for (int i = 0; i < 8; ++i)
+    if (c[i].z() >= zn) add(c[i]);
+  // The box's 12 edges: corner pairs differing in one bit. Add their crossings of z = near.
+  for (int i = 0; i < 8; ++i)
+    for (int bit = 1; bit < 8; bit <<= 1) {
+      const int j = i | bit;
+      if (j == i) continue;
+      const double zi = c[i].z() - zn, zj = c[j].z() - zn;
+      if ((zi < 0) != (zj < 0)) {
+        const double s = zi / (zi - zj);
+        Eigen::Vector3d p = c[i] + s * (c[j] - c[i]);
+        p.z() = zn;
+        add(p);
+      }
+    }
+  if (!any) return false;
+  return camera_.pixelBounds(x0, x1, y0, y1, r.u0, r.u1, r.v0, r.v1);
+}
+
+void DepthRenderer::draw(const Shape& shape, const Eigen::Isometry3d& X_CS, int id) {
+  Rect r;
+  if (!screenBounds(shape, X_CS, r)) return;
+  grow(r);
+  const Eigen::Matrix3d R_SC = X_CS.linear().transpose();
+  const Eigen::Vector3d o_S = -R_SC * X_CS.translation();
+  const Eigen::Vector3d a = R_SC.col(2), bx = R_SC.col(0), by = R_SC.col(1);
+  const double zn = options_.near_clip_m;
+  const int w = camera_.width();
+  const double* rx = camera_.raysX();
+  const double* ry = camera_.raysY();
+  for (int v = r.v0; v <= r.v1; ++v) {
+    float* drow = depth_.row(v);
+    std::int32_t* lrow = options_.labels ? labels_.row(v) : nullptr;
+    const std::size_t base = static_cast<std::size_t>(v) * w;
+    for (int u = r.u0; u <= r.u1; ++u) {
+      const double x = rx[base + u], y = ry[base + u];
+      if (std::isnan(x)) continue;
+      const Eigen::Vector3d d_S = a + x * bx + y * by;
+      double t0, t1;
+      if (!intersect(shape, o_S, d_S, t0, t1)) continue;
+      const double t = t0 >= zn ? t0 : t1;
+      if (t < zn) continue;
+      const float z = static_cast<float>(t);
+      if (drow[u] == 0.0f || z < drow[u]) {
+        drow[u] = z;
+        if (lrow) lrow[u] = id;
+      }
+    }
+  }
+}
+
+void DepthRenderer::drawPlane(const Plane& plane, int id) {
+  const int w = camera_.width(), h = camera_.height();
+  grow({0, w - 1, 0, h - 1});
+  const double* rx = camera_.raysX();
+  const double* ry = camera_.raysY();
+  const double zn = options_.near_clip_m;
+  const Eigen::Vector3d& n = plane.normal;
+  for (int v = 0; v < h; ++v) {
+    float* drow = depth_.row(v);
+    std::int32_t* lrow = options_.labels ? labels_.row(v) : nullptr;
+    const std::size_t base = static_cast<std::size_t>(v) * w;
+    for (int u = 0; u < w; ++u) {
+      const double x = rx[base + u], y = ry[base + u];
+      const double den = n.x() * x + n.y() * y + n.z();
+      if (!(den != 0.0)) continue;  // also skips NaN rays
+      const double t = plane.offset_m / den;
+      if (!(t >= zn) || !std::isfinite(t)) continue;
+      const float z = static_cast<float>(t);
+      if (drow[u] == 0.0f || z < drow[u]) {
+        drow[u] = z;
+        if (lrow) lrow[u] = id;
+      }
+    }
+  }
+}
+
+void DepthRenderer::finish() {
+  previous_ = touched_;
+  const Rect& r = touched_;
+  if (r.empty()) return;
+  const float lo = static_cast<float>(options_.min_range_m);
+  const float hi = static_cast<float>(std::min(options_.max_range_m, 1e30));
+  if (lo <= 0.0f && !std::isfinite(options_.max_range_m)) return;
+  for (int v = r.v0; v <= r.v1; ++v) {
+    float* drow = depth_.row(v);
+    std::int32_t* lrow = options_.labels ? labels_.row(v) : nullptr;
+    for (int u = r.u0; u <= r.u1; ++u)
+      if (drow[u] != 0.0f && (drow[u] < lo || drow[u] > hi)) {
+        drow[u] = 0.0f;
+        if (lrow) lrow[u] = -1;
+      }
+  }
+}
+
+void DepthRenderer::render(std::span<const Shape> shapes_C, std::span<const Plane> planes_C) {
+  begin();
+  for (std::size_t i = 0; i < shapes_C.size(); ++i)
+    draw(shapes_C[i], shapes_C[i].X_parent_shape, static_cast<int>(i));
+  for (std::size_t j = 0; j < planes_C.size(); ++j)
+    drawPlane(planes_C[j], static_cast<int>(shapes_C.size() + j));
+  finish();
+}
+
+void DepthRenderer::render(std::span<const Shape> shapes_W, std::span<const Plane> planes_W,
+                           const Eigen::Isometry3d& X_CW) {
+  begin();
+  for (std::size_t i = 0; i < shapes_W.size(); ++i)
+    draw(shapes_W[i], X_CW * shapes_W[i].X_parent_shape, static_cast<int>(i));
+  for (std::size_t j = 0; j < planes_W.size(); ++j)
+    drawPlane(planes_W[j].transformed(X_CW), static_cast<int>(shapes_W.size() + j));
+  finish();
+}
+
+}  // namespace setik
