@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -148,10 +149,13 @@ const char* toString(JointType type) {
 
 RobotModel RobotModel::fromUrdfFile(const std::string& path, const std::string& base,
                                     const std::string& tip) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path, "", "is a directory, not a URDF file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, "", "cannot open file");
   std::stringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw Error(path, "", "cannot read file");
   return fromUrdfString(ss.str(), path, base, tip);
 }
 

@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<robot name="broken">
+  <link name="a">
+  <link name="b"/>
+  <joint name="j" type="revolute">
+    <parent link="a"/><child link="b"/>
+</robot>
