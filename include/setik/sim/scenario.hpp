@@ -1,0 +1,81 @@
+#pragma once
+// Scenario — everything one closed-loop simulation run needs, as immutable plain data:
+// robot, initial state, cameras, the controller's hierarchy, goals, scene, people, timing.
+// Built by loadScenario() from a YAML file (scenario_loader.hpp) or in code.
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "setik/control/config.hpp"
+#include "setik/render/depth_renderer.hpp"
+#include "setik/robot_model.hpp"
+#include "setik/shape.hpp"
+#include "setik/sim/arm_simulator.hpp"
+#include "setik/sim/person.hpp"
+#include "setik/sim/simulated_camera.hpp"
+
+namespace setik::sim {
+
+struct SceneObject {
+  std::string name;
+  Shape shape;  // X_parent_shape = pose in the base frame B
+};
+
+struct ScenePlane {
+  std::string name;
+  Plane plane_B;  // infinite plane in B (e.g. the table top or the floor)
+};
+
+// The end-effector position goal.
+struct GoalSpec {
+  enum class Kind {
+    Hold,       // keep the initial end-effector position (case study 2)
+    Fixed,      // a fixed position
+    Waypoints,  // positions reached in turn
+  };
+  Kind kind = Kind::Hold;
+  std::string task = "ee_position";               // name of the position task it drives
+  Eigen::Vector3d p_B_fixed = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> waypoints_B;       // [m]
+  double tolerance_m = 0.005;                     // a waypoint is reached within this
+  double dwell_s = 1.0;                           // time spent at a reached waypoint
+  int laps = 1;                                   // how many times the list is gone through
+};
+
+// Perception settings (self-filter and depth-space distances).
+struct PerceptionSpec {
+  double rho_m = 0.5;                 // half side of the region of surveillance [m]
+  double filter_scale = 1.0;          // robot geometry inflation (scale about the centre)
+  double filter_padding_m = 0.03;     // and padding [m]
+  double filter_tolerance_m = 0.05;   // a pixel is the robot's when d > d_virtual − t [m]
+  bool use_collision_geometry = true; // the filter renders collision (else visual) shapes
+};
+
+struct Scenario {
+  std::string source;               // the file it came from (errors, summary)
+  std::string name;                 // default: the file's stem
+  std::string description;
+  double duration_s = 60.0;
+  double control_rate_hz = 100.0;
+  std::uint64_t seed = 1;
+
+  std::string urdf_path;            // resolved (absolute or relative to the working dir)
+  RobotModelPtr model;
+  Eigen::VectorXd q0;               // initial joint positions [rad]
+  ArmSimulatorConfig arm;
+
+  ControllerConfig controller;      // hierarchy, control points, solver options
+  GoalSpec goal;
+  PerceptionSpec perception;
+  std::vector<SimulatedCameraConfig> cameras;  // at least one when obstacle tasks exist
+
+  std::vector<SceneObject> objects;
+  std::vector<ScenePlane> planes;
+  std::vector<Person> people;
+
+  // The perception rate: the fastest camera's [Hz] (0 without cameras).
+  double perceptionRateHz() const;
+};
+
+}  // namespace setik::sim

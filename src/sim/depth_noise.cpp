@@ -1,0 +1,97 @@
+#include "setik/sim/depth_noise.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "setik/error.hpp"
+
+namespace setik::sim {
+
+namespace {
+constexpr std::size_t kTableBits = 20;
+constexpr std::size_t kTableSize = std::size_t{1} << kTableBits;
+
+std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+}  // namespace
+
+void DepthNoiseConfig::validate(const std::string& source, const std::string& field) const {
+  auto bad = [&](const char* member, const char* why) { throw Error(source, field + "." + member, why); };
+  if (!(sigma_at_1m_m >= 0.0) || !std::isfinite(sigma_at_1m_m)) bad("sigma_at_1m_m", "must be a finite number >= 0");
+  if (!std::isfinite(exponent) || exponent < 0.0) bad("exponent", "must be a finite number >= 0");
+  if (!(quantization_m >= 0.0) || !std::isfinite(quantization_m)) bad("quantization_m", "must be a finite number >= 0");
+  if (!(min_range_m >= 0.0) || !std::isfinite(min_range_m)) bad("min_range_m", "must be a finite number >= 0");
+  if (!(max_range_m > min_range_m)) bad("max_range_m", "must be greater than min_range_m");
+  if (!(edge_jump_invalid_m >= 0.0) || !std::isfinite(edge_jump_invalid_m)) bad("edge_jump_invalid_m", "must be a finite number >= 0");
+}
+
+DepthNoiseModel::DepthNoiseModel(DepthNoiseConfig config) : config_(config) {
+  config_.validate("DepthNoiseModel", "noise");
+  if (config_.sigma_at_1m_m > 0.0) {
+    // A fixed table of N(0,1) samples; each frame draws indices into it from its own engine.
+    normals_.resize(kTableSize);
+    std::mt19937_64 table_engine(0x5e71cULL);
+    std::normal_distribution<float> n01(0.0f, 1.0f);
+    for (float& x : normals_) x = n01(table_engine);
+  }
+}
+
+void DepthNoiseModel::apply(DepthImage& depth, std::uint64_t seed, std::uint64_t stream,
+                            std::uint64_t frame) {
+  std::mt19937_64 engine(mix(seed ^ mix(stream * 0x100000001b3ULL + frame)));
+  const auto zmin = static_cast<float>(config_.min_range_m);
+  const auto zmax = static_cast<float>(config_.max_range_m);
+  const bool noisy = config_.sigma_at_1m_m > 0.0;
+  const auto s1 = static_cast<float>(config_.sigma_at_1m_m);
+  const bool quadratic = config_.exponent == 2.0;
+  const auto q = static_cast<float>(config_.quantization_m);
+  float* d = depth.data.data();
+  const std::size_t n = depth.data.size();
+  std::uint64_t bits = 0;
+  int left = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    float z = d[i];
+    if (!(z > 0.0f)) {
+      d[i] = 0.0f;
+      continue;
+    }
+    if (noisy) {
+      if (left == 0) {  // one 64-bit draw gives three 20-bit table indices
+        bits = engine();
+        left = 3;
+      }
+      const float g = normals_[bits & (kTableSize - 1)];
+      bits >>= kTableBits;
+      --left;
+      const float sigma = quadratic ? s1 * z * z : s1 * std::pow(z, static_cast<float>(config_.exponent));
+      z += sigma * g;
+    }
+    if (q > 0.0f) z = std::round(z / q) * q;
+    d[i] = (z < zmin || z > zmax) ? 0.0f : z;
+  }
+  if (config_.edge_jump_invalid_m > 0.0) {
+    scratch_ = depth;  // same size after the first frame: no reallocation
+    const auto jump = static_cast<float>(config_.edge_jump_invalid_m);
+    const int W = depth.width, H = depth.height;
+    for (int v = 0; v < H; ++v)
+      for (int u = 0; u < W; ++u) {
+        const float z = scratch_.at(u, v);
+        if (z <= 0.0f) continue;
+        // Invalidate the pixel on the far side of a jump (the nearer surface stays).
+        bool edge = false;
+        for (auto [du, dv] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+          const int uu = u + du, vv = v + dv;
+          if (uu < 0 || vv < 0 || uu >= W || vv >= H) continue;
+          const float o = scratch_.at(uu, vv);
+          if (o > 0.0f && z - o > jump) edge = true;
+        }
+        if (edge) depth.at(u, v) = 0.0f;
+      }
+  }
+}
+
+}  // namespace setik::sim
