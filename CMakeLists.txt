@@ -74,7 +74,13 @@ install(TARGETS setik EXPORT setikTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/setik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY robots scenarios python DESTINATION ${CMAKE_INSTALL_DATADIR}/setik)
+# Data shipped with setik (robots, scenarios, plotting scripts); a directory that is absent from
+# the checkout (e.g. not written yet) is skipped rather than failing the install.
+foreach(data_dir robots scenarios python)
+  if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/${data_dir})
+    install(DIRECTORY ${data_dir} DESTINATION ${CMAKE_INSTALL_DATADIR}/setik)
+  endif()
+endforeach()
 install(EXPORT setikTargets NAMESPACE setik:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/setik)
 configure_package_config_file(cmake/setikConfig.cmake.in
   ${PROJECT_BINARY_DIR}/setikConfig.cmake
