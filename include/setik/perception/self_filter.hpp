@@ -1,0 +1,67 @@
+#pragma once
+// SelfFilter — removes the robot from a depth image, as the realtime_urdf_filter ROS package
+// does: the robot's COLLISION geometry, inflated (scale about each shape's centre, then
+// padding on every surface), is rendered from the camera into a virtual depth image d_v; a
+// measured pixel d_m is the robot's, and is removed (set to 0), when d_v > 0 and
+// d_m > d_v − tolerance. This removes the robot and everything hidden behind it.
+// Note the blind band: an obstacle less than `tolerance` in front of the inflated robot
+// surface (along the line of sight) is removed too.
+// Geometry partly behind the camera or outside the image is handled by the renderer (near
+// clip, per-pixel rays). No heap allocation per frame.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "setik/kinematics.hpp"
+#include "setik/perception/camera.hpp"
+#include "setik/render/depth_renderer.hpp"
+
+namespace setik {
+
+struct SelfFilterOptions {
+  double scale = 1.0;         // multiplies every dimension of each collision shape
+  double padding_m = 0.0;     // then added on every surface [m]
+  double tolerance_m = 0.05;  // t [m] (realtime_urdf_filter's default)
+  // Throws setik::Error("SelfFilterOptions", field, reason) on non-finite/negative values.
+  void validate() const;
+};
+
+class SelfFilter {
+ public:
+  // X_BC: camera pose in the robot base frame.
+  SelfFilter(RobotModelPtr model, const CameraModel& camera, const Eigen::Isometry3d& X_BC,
+             SelfFilterOptions options = {});
+
+  void setCameraPose(const Eigen::Isometry3d& X_BC) { X_CB_ = X_BC.inverse(); }
+
+  // Filter `depth_in` [m] for joint positions q (size dof). depth_out may be the same object
+  // as depth_in (in place); it is resized only if its size differs. mask (optional): 255 =
+  // robot pixel (inside the virtual robot's silhouette and removed or already invalid).
+  // Throws setik::Error when sizes differ from the camera's or q has the wrong size.
+  void filter(const Eigen::Ref<const Eigen::VectorXd>& q, const DepthImage& depth_in, DepthImage& depth_out,
+              MaskImage* mask = nullptr);
+  // Same with forward kinematics already computed.
+  void filter(const Kinematics& kinematics, const DepthImage& depth_in, DepthImage& depth_out,
+              MaskImage* mask = nullptr);
+  // Render only (the virtual depth image of the inflated robot), e.g. for overlays.
+  void renderRobot(const Kinematics& kinematics);
+
+  const DepthImage& virtualDepth() const { return renderer_.depth(); }
+  const CameraModel& camera() const { return renderer_.camera(); }
+  const SelfFilterOptions& options() const { return options_; }
+  int removedCount() const { return removed_; }
+
+ private:
+  struct LinkShape {
+    int link;
+    Shape shape;  // inflated, pose in the link frame
+  };
+  RobotModelPtr model_;
+  Kinematics kin_;
+  SelfFilterOptions options_;
+  Eigen::Isometry3d X_CB_;
+  std::vector<LinkShape> shapes_;
+  DepthRenderer renderer_;
+  int removed_ = 0;
+};
+
+}  // namespace setik

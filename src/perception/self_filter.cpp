@@ -1,0 +1,92 @@
+#include "setik/perception/self_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "setik/error.hpp"
+
+namespace setik {
+
+void SelfFilterOptions::validate() const {
+  if (!std::isfinite(scale) || scale <= 0) throw Error("SelfFilterOptions", "scale", "must be positive and finite");
+  if (!std::isfinite(padding_m) || padding_m < 0)
+    throw Error("SelfFilterOptions", "padding_m", "must be >= 0 and finite");
+  if (!std::isfinite(tolerance_m) || tolerance_m < 0)
+    throw Error("SelfFilterOptions", "tolerance_m", "must be >= 0 and finite");
+}
+
+namespace {
+RenderOptions filterRenderOptions() {
+  RenderOptions o;
+  o.labels = false;
+  return o;
+}
+}  // namespace
+
+SelfFilter::SelfFilter(RobotModelPtr model, const CameraModel& camera, const Eigen::Isometry3d& X_BC,
+                       SelfFilterOptions options)
+    : model_(std::move(model)), kin_(model_), options_(options), X_CB_(X_BC.inverse()),
+      renderer_(camera, filterRenderOptions()) {
+  options_.validate();
+  for (int i = 0; i < model_->numLinks(); ++i)
+    for (const Shape& s : model_->link(i).collision) shapes_.push_back({i, s.inflated(options_.scale, options_.padding_m)});
+}
+
+void SelfFilter::renderRobot(const Kinematics& kin) {
+  renderer_.begin();
+  for (const LinkShape& ls : shapes_)
+    renderer_.draw(ls.shape, X_CB_ * kin.X_B_link(ls.link) * ls.shape.X_parent_shape, ls.link);
+  renderer_.finish();
+}
+
+void SelfFilter::filter(const Eigen::Ref<const Eigen::VectorXd>& q, const DepthImage& in, DepthImage& out,
+                        MaskImage* mask) {
+  if (q.size() != model_->dof())
+    throw Error("SelfFilter", "q", "has " + std::to_string(q.size()) + " values, the robot has " +
+                                       std::to_string(model_->dof()) + " joints");
+  kin_.update(q);
+  filter(kin_, in, out, mask);
+}
+
+void SelfFilter::filter(const Kinematics& kin, const DepthImage& in, DepthImage& out, MaskImage* mask) {
+  const CameraModel& cam = renderer_.camera();
+  if (in.width != cam.width() || in.height != cam.height() || in.size() != static_cast<std::size_t>(in.width) * in.height)
+    throw Error("SelfFilter", "depth image",
+                "is " + std::to_string(in.width) + "x" + std::to_string(in.height) + ", the camera is " +
+                    std::to_string(cam.width()) + "x" + std::to_string(cam.height()));
+  renderRobot(kin);
+  if (&out != &in) {
+    if (out.width != in.width || out.height != in.height || out.size() != in.size()) out.resize(in.width, in.height);
+    std::memcpy(out.data.data(), in.data.data(), in.size() * sizeof(float));
+  }
+  if (mask) {
+    if (mask->width != in.width || mask->height != in.height || mask->size() != in.size())
+      mask->resize(in.width, in.height, 0);
+    else
+      std::memset(mask->data.data(), 0, mask->size());
+  }
+  removed_ = 0;
+  const DepthRenderer::Rect& r = renderer_.touched();
+  if (r.empty()) return;
+  const float t = static_cast<float>(options_.tolerance_m);
+  const DepthImage& virt = renderer_.depth();
+  for (int v = r.v0; v <= r.v1; ++v) {
+    const float* dv = virt.row(v);
+    float* dm = out.row(v);
+    std::uint8_t* mrow = mask ? mask->row(v) : nullptr;
+    for (int u = r.u0; u <= r.u1; ++u) {
+      if (dv[u] <= 0.0f) continue;
+      const float m = dm[u];
+      const bool valid = m > 0.0f && std::isfinite(m);
+      if (valid && m <= dv[u] - t) continue;  // in front of the robot: keep
+      if (valid) {
+        dm[u] = 0.0f;
+        ++removed_;
+      }
+      if (mrow) mrow[u] = 255;
+    }
+  }
+}
+
+}  // namespace setik
