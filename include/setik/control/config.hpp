@@ -1,0 +1,58 @@
+#pragma once
+// ControllerConfig — the immutable definition of a controller: control points, the task
+// hierarchy (priority levels, highest first, each with one or more tasks) and solver options.
+// Build one in code (see paper_hierarchies.hpp) or from a file, then construct a Controller.
+//
+// Priority inside a level: the order of its tasks. Set-based tasks are inserted at their own
+// level, their rows stacked with the level's other active rows.
+#include <Eigen/Core>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "setik/control/solver_config.hpp"
+#include "setik/control_point.hpp"
+#include "setik/robot_model.hpp"
+#include "setik/tasks/field_of_view_task.hpp"
+#include "setik/tasks/joint_limit_task.hpp"
+#include "setik/tasks/manipulability_task.hpp"
+#include "setik/tasks/obstacle_task.hpp"
+#include "setik/tasks/orientation_task.hpp"
+#include "setik/tasks/pose_task.hpp"
+#include "setik/tasks/position_task.hpp"
+#include "setik/tasks/posture_task.hpp"
+#include "setik/tasks/wall_task.hpp"
+
+namespace setik {
+
+using TaskConfig =
+    std::variant<PositionTaskConfig, OrientationTaskConfig, PoseTaskConfig, PostureTaskConfig,
+                 JointLimitTaskConfig, WallTaskConfig, ObstacleTaskConfig,
+                 ManipulabilityTaskConfig, FieldOfViewTaskConfig>;
+
+// "position", "orientation", "pose", "posture", "joint_limit", "wall", "obstacle",
+// "manipulability", "field_of_view".
+const char* taskTypeName(const TaskConfig& task);
+
+struct LevelConfig {
+  std::string name;               // for diagnostics, e.g. "safety"
+  std::vector<TaskConfig> tasks;  // ≥ 1
+};
+
+struct ControllerConfig {
+  std::string source = "controller config";  // named first in every validation error
+  std::vector<ControlPoint> control_points;   // ControlInput::obstacles[i] belongs to point i
+  std::vector<LevelConfig> levels;            // priority order, highest first; ≥ 1
+  SolverConfig solver;
+  Eigen::VectorXd velocity_limits;            // [rad/s|m/s] per joint; empty = the URDF's
+                                              // (must be finite and > 0)
+
+  // Throws setik::Error(source, "levels[1].tasks[0].safety_distance", "must be …") on the
+  // first problem: sizes, unknown links/joints/control points, threshold ordering, gains,
+  // duplicate task names, non-finite values.
+  void validate(const RobotModel& model) const;
+  // Resolved joint velocity limits (config's or the URDF's).
+  Eigen::VectorXd resolvedVelocityLimits(const RobotModel& model) const;
+};
+
+}  // namespace setik

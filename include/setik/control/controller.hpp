@@ -1,0 +1,82 @@
+#pragma once
+// Controller — the control loop API (DESIGN.md §5):
+//
+//   setik::Controller controller(model, config);        // validates; throws setik::Error
+//   setik::ControlInput in = controller.makeInput();     // sized once
+//   setik::ControlOutput out = controller.makeOutput();
+//   loop: in.q = ...; in.obstacles[i] = ...; in.goals[k].desired << ...;
+//         if (controller.update(in, out) == setik::Status::Ok) send(out.qdot);
+//
+// update(): kinematics, every task value, Jacobians of the tasks in use, set-based activation
+// (SolverConfig::activation), hierarchy solves, uniform velocity-limit scaling, diagnostics.
+// It makes no heap allocation. Not thread-safe (one controller per control thread).
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "setik/control/config.hpp"
+#include "setik/control/control_io.hpp"
+#include "setik/control/hierarchy_solver.hpp"
+#include "setik/kinematics.hpp"
+#include "setik/tasks/task.hpp"
+
+namespace setik {
+
+class Controller {
+ public:
+  Controller(RobotModelPtr model, ControllerConfig config);
+  ~Controller();
+  Controller(Controller&&) noexcept;
+  Controller& operator=(Controller&&) noexcept;
+
+  const ControllerConfig& config() const { return config_; }
+  const RobotModel& model() const { return *model_; }
+  int dof() const { return model_->dof(); }
+  int numLevels() const { return static_cast<int>(config_.levels.size()); }
+  int numTasks() const { return static_cast<int>(tasks_.size()); }
+  int numControlPoints() const { return static_cast<int>(config_.control_points.size()); }
+  const Task& task(int index) const { return *tasks_[static_cast<std::size_t>(index)].task; }
+  int taskLevel(int index) const { return tasks_[static_cast<std::size_t>(index)].level; }
+  std::optional<int> findTask(std::string_view name) const;
+  int taskIndex(std::string_view name) const;  // throws setik::Error listing the names
+  const Eigen::VectorXd& velocityLimits() const { return qdot_max_; }
+  const Kinematics& kinematics() const { return kin_; }  // at the last update's q
+
+  ControlInput makeInput() const;    // q = 0, goals = config defaults, obstacles invalid
+  ControlOutput makeOutput() const;
+
+  Status update(const ControlInput& input, ControlOutput& output);
+  // Forget the warm start (the previous cycle's inserted set).
+  void reset();
+
+ private:
+  struct TaskSlot {
+    std::unique_ptr<Task> task;
+    int level = 0;
+    int priority = 0;        // global rank: 0 = highest (level order, then order in level)
+    int row = 0;             // first row in the all-rows buffers
+  };
+  bool solveWith(ControlOutput& output);  // solve for the current inserted_ mask; true = valid
+  bool checkValid(const Eigen::VectorXd& qdot) const;
+  void runExhaustive(ControlOutput& output);
+  void runBounded(ControlOutput& output);
+
+  RobotModelPtr model_;
+  ControllerConfig config_;
+  Kinematics kin_;
+  Eigen::VectorXd qdot_max_;
+  std::vector<TaskSlot> tasks_;
+  HierarchySolver solver_;
+  // Per-cycle buffers (all rows of all tasks).
+  Eigen::VectorXd value_, error_, ref_;
+  Eigen::MatrixXd J_;
+  std::vector<char> in_zone_, inserted_, prev_inserted_, best_;
+  std::vector<ZoneSide> side_;
+  std::vector<int> zone_list_, combo_;
+  Eigen::VectorXd qdot_trial_, qdot_best_;
+  std::vector<LevelDiagnostics> level_trial_;
+};
+
+}  // namespace setik

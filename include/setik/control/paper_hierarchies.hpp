@@ -1,0 +1,32 @@
+#pragma once
+// The paper's two case-study hierarchies (DESIGN.md §4) as ControllerConfigs.
+//   Case study 1: (1) limits of joints 2, 4, 6; (2) obstacle avoidance at the three control
+//                 points (paperControlPoints); (3) end-effector position.
+//   Case study 2: (1) limits of joints 2, 4, 6; (2) six walls keeping the end effector in
+//                 x, y ∈ [−0.5, 0.5], z ∈ [0.2, 0.9] m; (3) obstacle avoidance at the three
+//                 control points; (4) end-effector position.
+// Task names: "limit_<joint name>", "wall_x_min", "wall_x_max", "wall_y_min", "wall_y_max",
+// "wall_z_min", "wall_z_max", "obstacle_<control point name>", "ee_position".
+#include <Eigen/Core>
+
+#include "setik/control/config.hpp"
+
+namespace setik {
+
+struct PaperHierarchyOptions {
+  double joint_safety_margin = 0.1;    // [rad] σ_s − σ_m of the joint-limit tasks
+  double joint_epsilon = 0.05;         // [rad]
+  double obstacle_safety = 0.35;       // [m] the paper's minimum distance
+  double obstacle_epsilon = 0.05;      // [m]
+  double wall_safety = 0.05;           // [m] inside the box
+  double wall_epsilon = 0.05;          // [m]
+  double set_gain = 1.0;               // K of the set-based tasks [1/s]
+  double position_gain = 1.0;          // K of the end-effector position [1/s]
+  Eigen::Vector3d p_B_target{-0.5, 0.4, 0.7};  // default goal of "ee_position" [m] (p1)
+  SolverConfig solver;
+};
+
+ControllerConfig paperCaseStudy1(const RobotModel& model, const PaperHierarchyOptions& options = {});
+ControllerConfig paperCaseStudy2(const RobotModel& model, const PaperHierarchyOptions& options = {});
+
+}  // namespace setik

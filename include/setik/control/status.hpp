@@ -1,0 +1,18 @@
+#pragma once
+// Status of one control cycle (Controller::update). Anything but Ok means the command in
+// ControlOutput::qdot is zero (or, for the stopping states, a bounded-deceleration stop).
+namespace setik {
+
+enum class Status : int {
+  Ok = 0,
+  InvalidInput,       // wrong sizes, NaN/Inf in q or in a goal: command zeroed, cycle refused
+  NonFiniteResult,    // the solver produced NaN/Inf (should not happen): command zeroed
+  // Reserved for fault handling (issue 5); not produced yet.
+  StateJump,          // q moved farther than the velocity limits allow since the last cycle
+  PerceptionStale,    // no fresh obstacle data within the timeout: stopping / holding
+  Stopping,           // decelerating to a stop on request or after a fault
+};
+
+const char* toString(Status status);
+
+}  // namespace setik

@@ -1,0 +1,38 @@
+#pragma once
+// Joint limit task, set-based, two-sided, one joint j: σ = q_j, J = e_jᵀ.
+// Thresholds from the URDF limits [lower, upper]: σ_m = lower, σ_s,l = lower + safety_margin,
+// σ_a,l = σ_s,l + epsilon; symmetric at the upper side.
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+
+#include "setik/tasks/task.hpp"
+
+namespace setik {
+
+struct JointLimitTaskConfig {
+  std::string name;              // empty = "limit_" + joint name
+  std::string joint;             // joint name; empty = use joint_index
+  int joint_index = -1;          // index in q (0-based) when `joint` is empty
+  double safety_margin = 0.1;    // σ_s − σ_m [rad|m], > 0
+  double epsilon = 0.05;         // σ_a − σ_s [rad|m], > 0
+  double gain = 1.0;             // K [1/s]
+  // Optional overrides of the URDF position limits (NaN = take the URDF's).
+  double lower = std::numeric_limits<double>::quiet_NaN();
+  double upper = std::numeric_limits<double>::quiet_NaN();
+  void validate(const RobotModel& model, const std::string& source, const std::string& field) const;
+  int resolveJoint(const RobotModel& model) const;  // throws when unknown
+};
+
+class JointLimitTask : public SetBasedTask {
+ public:
+  JointLimitTask(const JointLimitTaskConfig& config, const RobotModel& model);
+  int joint() const { return joint_; }
+  void computeValue(const TaskContext& ctx, Eigen::Ref<Eigen::VectorXd> value) override;
+  void computeJacobian(const TaskContext& ctx, Eigen::Ref<Eigen::MatrixXd> J) override;
+
+ private:
+  int joint_;
+};
+
+}  // namespace setik

@@ -1,0 +1,91 @@
+#include "setik/control/config.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "setik/error.hpp"
+
+namespace setik {
+
+namespace {
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+}  // namespace
+
+const char* taskTypeName(const TaskConfig& task) {
+  return std::visit(Overloaded{[](const PositionTaskConfig&) { return "position"; },
+                               [](const OrientationTaskConfig&) { return "orientation"; },
+                               [](const PoseTaskConfig&) { return "pose"; },
+                               [](const PostureTaskConfig&) { return "posture"; },
+                               [](const JointLimitTaskConfig&) { return "joint_limit"; },
+                               [](const WallTaskConfig&) { return "wall"; },
+                               [](const ObstacleTaskConfig&) { return "obstacle"; },
+                               [](const ManipulabilityTaskConfig&) { return "manipulability"; },
+                               [](const FieldOfViewTaskConfig&) { return "field_of_view"; }},
+                    task);
+}
+
+namespace {
+// The name the constructed task will carry (joint-limit and obstacle tasks derive a default).
+std::string effectiveName(const TaskConfig& task, const RobotModel& model,
+                          const std::vector<ControlPoint>& points) {
+  if (auto* j = std::get_if<JointLimitTaskConfig>(&task))
+    return j->name.empty() ? "limit_" + model.joint(j->resolveJoint(model)).name : j->name;
+  if (auto* o = std::get_if<ObstacleTaskConfig>(&task))
+    return o->name.empty() ? "obstacle_" + points[static_cast<std::size_t>(o->resolveControlPoint(points))].name
+                           : o->name;
+  return std::visit([](const auto& c) { return c.name; }, task);
+}
+}  // namespace
+
+Eigen::VectorXd ControllerConfig::resolvedVelocityLimits(const RobotModel& model) const {
+  return velocity_limits.size() == 0 ? model.velocityLimits() : velocity_limits;
+}
+
+void ControllerConfig::validate(const RobotModel& model) const {
+  const int n = model.dof();
+  if (n == 0) throw Error(source, "robot", "the chain has no movable joints");
+  if (velocity_limits.size() != 0 && velocity_limits.size() != n)
+    throw Error(source, "velocity_limits", "has " + std::to_string(velocity_limits.size()) +
+                                               " values, the chain has " + std::to_string(n) + " joints");
+  const Eigen::VectorXd vmax = resolvedVelocityLimits(model);
+  for (int j = 0; j < n; ++j)
+    if (!std::isfinite(vmax[j]) || vmax[j] <= 0.0)
+      throw Error(source, velocity_limits.size() ? "velocity_limits[" + std::to_string(j) + "]" : "velocity_limits",
+                  "joint '" + model.joint(j).name + "' needs a finite velocity limit > 0" +
+                      (velocity_limits.size() ? "" : " (the URDF gives none: set velocity_limits)"));
+  for (std::size_t i = 0; i < control_points.size(); ++i) {
+    const auto& cp = control_points[i];
+    const std::string f = "control_points[" + std::to_string(i) + "]";
+    if (cp.name.empty()) throw Error(source, f + ".name", "must not be empty");
+    if (cp.link_index < 0 || cp.link_index >= model.numLinks())
+      throw Error(source, f + ".link_index", "must be in [0, " + std::to_string(model.numLinks()) + ")");
+    if (!cp.p_link.allFinite()) throw Error(source, f + ".p_link", "must be finite");
+    for (std::size_t k = 0; k < i; ++k)
+      if (control_points[k].name == cp.name) throw Error(source, f + ".name", "duplicate '" + cp.name + "'");
+  }
+  solver.validate(source, "solver");
+  if (levels.empty()) throw Error(source, "levels", "the hierarchy needs at least one level");
+  std::set<std::string> names;
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    const std::string lf = "levels[" + std::to_string(l) + "]";
+    if (levels[l].tasks.empty()) throw Error(source, lf + ".tasks", "a level needs at least one task");
+    for (std::size_t t = 0; t < levels[l].tasks.size(); ++t) {
+      const TaskConfig& task = levels[l].tasks[t];
+      const std::string f = lf + ".tasks[" + std::to_string(t) + "]";
+      std::visit(Overloaded{[&](const ObstacleTaskConfig& c) {
+                              c.validate(model, control_points, source, f);
+                            },
+                            [&](const auto& c) { c.validate(model, source, f); }},
+                 task);
+      const std::string name = effectiveName(task, model, control_points);
+      if (!names.insert(name).second) throw Error(source, f + ".name", "duplicate task name '" + name + "'");
+    }
+  }
+}
+
+}  // namespace setik

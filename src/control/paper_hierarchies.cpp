@@ -1,0 +1,85 @@
+#include "setik/control/paper_hierarchies.hpp"
+
+namespace setik {
+
+namespace {
+LevelConfig jointLimits(const RobotModel& model, const PaperHierarchyOptions& o) {
+  LevelConfig level{"joint_limits", {}};
+  for (int j : {1, 3, 5}) {  // joints 2, 4, 6 (1-based)
+    JointLimitTaskConfig c;
+    c.joint_index = j;
+    c.name = "limit_" + model.joint(j).name;
+    c.safety_margin = o.joint_safety_margin;
+    c.epsilon = o.joint_epsilon;
+    c.gain = o.set_gain;
+    level.tasks.push_back(c);
+  }
+  return level;
+}
+
+LevelConfig obstacles(const std::vector<ControlPoint>& points, const PaperHierarchyOptions& o) {
+  LevelConfig level{"obstacles", {}};
+  for (const auto& p : points) {
+    ObstacleTaskConfig c;
+    c.name = "obstacle_" + p.name;
+    c.control_point = p.name;
+    c.safety_distance = o.obstacle_safety;
+    c.epsilon = o.obstacle_epsilon;
+    c.gain = o.set_gain;
+    level.tasks.push_back(c);
+  }
+  return level;
+}
+
+LevelConfig endEffector(const PaperHierarchyOptions& o) {
+  PositionTaskConfig c;
+  c.name = "ee_position";
+  c.p_B_desired = o.p_B_target;
+  c.gain = o.position_gain;
+  return LevelConfig{"end_effector", {c}};
+}
+}  // namespace
+
+ControllerConfig paperCaseStudy1(const RobotModel& model, const PaperHierarchyOptions& options) {
+  ControllerConfig config;
+  config.source = "paper case study 1";
+  config.control_points = paperControlPoints(model);
+  config.solver = options.solver;
+  config.levels.push_back(jointLimits(model, options));
+  config.levels.push_back(obstacles(config.control_points, options));
+  config.levels.push_back(endEffector(options));
+  return config;
+}
+
+ControllerConfig paperCaseStudy2(const RobotModel& model, const PaperHierarchyOptions& options) {
+  ControllerConfig config;
+  config.source = "paper case study 2";
+  config.control_points = paperControlPoints(model);
+  config.solver = options.solver;
+  config.levels.push_back(jointLimits(model, options));
+  LevelConfig walls{"walls", {}};
+  struct W {
+    const char* name;
+    Eigen::Vector3d n, c;
+  };
+  const W ws[] = {{"wall_x_min", {1, 0, 0}, {-0.5, 0, 0}}, {"wall_x_max", {-1, 0, 0}, {0.5, 0, 0}},
+                  {"wall_y_min", {0, 1, 0}, {0, -0.5, 0}}, {"wall_y_max", {0, -1, 0}, {0, 0.5, 0}},
+                  {"wall_z_min", {0, 0, 1}, {0, 0, 0.2}},  {"wall_z_max", {0, 0, -1}, {0, 0, 0.9}}};
+  for (const W& w : ws) {
+    WallTaskConfig c;
+    c.name = w.name;
+    c.normal_B = w.n;
+    c.point_B = w.c;
+    c.physical_distance = 0.0;
+    c.safety_distance = options.wall_safety;
+    c.epsilon = options.wall_epsilon;
+    c.gain = options.set_gain;
+    walls.tasks.push_back(c);
+  }
+  config.levels.push_back(walls);
+  config.levels.push_back(obstacles(config.control_points, options));
+  config.levels.push_back(endEffector(options));
+  return config;
+}
+
+}  // namespace setik

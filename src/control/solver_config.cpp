@@ -1,0 +1,42 @@
+#include "setik/control/solver_config.hpp"
+
+#include <cmath>
+
+#include "setik/error.hpp"
+
+namespace setik {
+
+const char* toString(Composition c) {
+  return c == Composition::NullSpace ? "nsb" : "recursive";
+}
+
+const char* toString(ActivationMode m) {
+  return m == ActivationMode::Exhaustive ? "exhaustive" : "bounded";
+}
+
+Composition parseComposition(std::string_view text, const std::string& source, const std::string& field) {
+  if (text == "nsb" || text == "null_space" || text == "NSB") return Composition::NullSpace;
+  if (text == "recursive") return Composition::Recursive;
+  throw Error(source, field, "unknown composition '" + std::string(text) + "' (nsb, recursive)");
+}
+
+ActivationMode parseActivationMode(std::string_view text, const std::string& source, const std::string& field) {
+  if (text == "exhaustive") return ActivationMode::Exhaustive;
+  if (text == "bounded") return ActivationMode::Bounded;
+  throw Error(source, field, "unknown activation mode '" + std::string(text) + "' (exhaustive, bounded)");
+}
+
+void SolverConfig::validate(const std::string& source, const std::string& field) const {
+  auto f = [&](const char* m) { return field.empty() ? std::string(m) : field + "." + m; };
+  if (!std::isfinite(rank_tolerance) || rank_tolerance <= 0.0 || rank_tolerance >= 1e-2)
+    throw Error(source, f("rank_tolerance"), "must be in (0, 1e-2), got " + std::to_string(rank_tolerance));
+  if (!std::isfinite(max_joint_velocity_norm) || max_joint_velocity_norm < 0.0)
+    throw Error(source, f("max_joint_velocity_norm"), "must be finite and >= 0 (0 = from the velocity limits)");
+  if (exhaustive_max_zone_tasks < 0 || exhaustive_max_zone_tasks > 24)
+    throw Error(source, f("exhaustive_max_zone_tasks"), "must be in [0, 24], got " +
+                                                            std::to_string(exhaustive_max_zone_tasks));
+  if (!std::isfinite(validity_tolerance) || validity_tolerance < 0.0)
+    throw Error(source, f("validity_tolerance"), "must be finite and >= 0");
+}
+
+}  // namespace setik

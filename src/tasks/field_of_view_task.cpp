@@ -1,0 +1,66 @@
+#include "setik/tasks/field_of_view_task.hpp"
+
+#include "task_util.hpp"
+
+namespace setik {
+
+void FieldOfViewTaskConfig::validate(const RobotModel& model, const std::string& source,
+                                     const std::string& field) const {
+  if (name.empty()) throw Error(source, detail::sub(field, "name"), "must not be empty");
+  detail::resolveLink(model, link, source, detail::sub(field, "link"));
+  detail::requireFiniteVec(p_link, source, detail::sub(field, "p_link"));
+  detail::requireFiniteVec(axis_link, source, detail::sub(field, "axis_link"));
+  detail::requireFiniteVec(p_B_target, source, detail::sub(field, "p_B_target"));
+  if (axis_link.norm() < 1e-9) throw Error(source, detail::sub(field, "axis_link"), "must not be zero");
+  detail::requireFinite(safety_angle, source, detail::sub(field, "safety_angle"));
+  detail::requireFinite(physical_angle, source, detail::sub(field, "physical_angle"));
+  if (physical_angle > M_PI)
+    throw Error(source, detail::sub(field, "physical_angle"), "must be <= pi, got " + detail::num(physical_angle));
+  Thresholds::upperOnly(safety_angle, physical_angle, epsilon).validate(source, field);
+  if (safety_angle - epsilon <= 0.0)
+    throw Error(source, detail::sub(field, "epsilon"), "safety_angle - epsilon must be > 0");
+  detail::requireGain(gain, source, detail::sub(field, "gain"));
+}
+
+FieldOfViewTask::FieldOfViewTask(const FieldOfViewTaskConfig& config, const RobotModel& model)
+    : SetBasedTask(config.name, config.gain,
+                   Thresholds::upperOnly(config.safety_angle, config.physical_angle, config.epsilon)),
+      link_(detail::resolveLink(model, config.link, "FieldOfViewTask " + config.name, "link")),
+      p_link_(config.p_link),
+      axis_link_(config.axis_link.normalized()),
+      p_B_target_(config.p_B_target),
+      a_B_(Eigen::Vector3d::UnitZ()),
+      d_B_(Eigen::Vector3d::UnitZ()),
+      p_B_(Eigen::Vector3d::Zero()),
+      J6_(Jacobian::Zero(6, model.dof())) {}
+
+void FieldOfViewTask::computeValue(const TaskContext& ctx, Eigen::Ref<Eigen::VectorXd> value) {
+  const Eigen::Isometry3d& X = ctx.kin.X_B_link(link_);
+  p_B_ = X * p_link_;
+  a_B_ = X.linear() * axis_link_;
+  const Eigen::Vector3d t = ctx.goal.desired.size() == 3 ? Eigen::Vector3d(ctx.goal.desired) : p_B_target_;
+  const Eigen::Vector3d v = t - p_B_;
+  r_ = v.norm();
+  if (r_ < 1e-12) {
+    d_B_ = a_B_;
+    theta_ = 0.0;
+  } else {
+    d_B_ = v / r_;
+    theta_ = std::atan2(a_B_.cross(d_B_).norm(), a_B_.dot(d_B_));
+  }
+  value[0] = theta_;
+}
+
+void FieldOfViewTask::computeJacobian(const TaskContext& ctx, Eigen::Ref<Eigen::MatrixXd> J) {
+  const double s = std::sin(theta_);
+  if (r_ < 1e-12 || std::abs(s) < 1e-9) {
+    J.setZero();
+    return;
+  }
+  ctx.kin.pointJacobian(link_, p_B_, J6_);
+  const Eigen::Vector3d axd = a_B_.cross(d_B_);
+  const Eigen::Vector3d a_perp = a_B_ - d_B_ * d_B_.dot(a_B_);  // (I − d dᵀ) a
+  J.row(0) = -(axd.transpose() * J6_.bottomRows<3>() - a_perp.transpose() * J6_.topRows<3>() / r_) / s;
+}
+
+}  // namespace setik

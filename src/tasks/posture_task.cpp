@@ -1,0 +1,37 @@
+#include "setik/tasks/posture_task.hpp"
+
+#include "task_util.hpp"
+
+namespace setik {
+
+void PostureTaskConfig::validate(const RobotModel& model, const std::string& source,
+                                 const std::string& field) const {
+  if (name.empty()) throw Error(source, detail::sub(field, "name"), "must not be empty");
+  if (q_desired.size() != 0 && q_desired.size() != model.dof())
+    throw Error(source, detail::sub(field, "q_desired"),
+                "has " + std::to_string(q_desired.size()) + " values, the chain has " +
+                    std::to_string(model.dof()) + " joints");
+  detail::requireFiniteVec(q_desired, source, detail::sub(field, "q_desired"));
+  detail::requireGain(gain, source, detail::sub(field, "gain"));
+}
+
+PostureTask::PostureTask(const PostureTaskConfig& config, const RobotModel& model)
+    : Task(config.name, model.dof(), config.gain), q_desired_(config.q_desired) {
+  if (q_desired_.size() == 0) {
+    q_desired_ = Eigen::VectorXd::Zero(model.dof());
+    for (int j = 0; j < model.dof(); ++j) {
+      const double lo = model.lowerLimits()[j], hi = model.upperLimits()[j];
+      if (std::isfinite(lo) && std::isfinite(hi)) q_desired_[j] = 0.5 * (lo + hi);
+    }
+  }
+}
+
+void PostureTask::computeValue(const TaskContext& ctx, Eigen::Ref<Eigen::VectorXd> value) {
+  value = ctx.kin.q();
+}
+
+void PostureTask::computeJacobian(const TaskContext&, Eigen::Ref<Eigen::MatrixXd> J) {
+  J.setIdentity();
+}
+
+}  // namespace setik

@@ -1,0 +1,82 @@
+#include "setik/tasks/thresholds.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "setik/error.hpp"
+
+namespace setik {
+
+const char* toString(ZoneSide side) {
+  switch (side) {
+    case ZoneSide::None: return "none";
+    case ZoneSide::Lower: return "lower";
+    case ZoneSide::Upper: return "upper";
+  }
+  return "?";
+}
+
+ZoneSide Thresholds::zone(double sigma) const {
+  if (hasLower() && sigma <= activationLower()) return ZoneSide::Lower;
+  if (hasUpper() && sigma >= activationUpper()) return ZoneSide::Upper;
+  return ZoneSide::None;
+}
+
+namespace {
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+void Thresholds::validate(const std::string& source, const std::string& field) const {
+  auto fail = [&](const std::string& member, const std::string& reason) {
+    throw Error(source, field.empty() ? member : field + "." + member, reason);
+  };
+  for (auto [v, member] : {std::pair{physical_lower, "physical_lower"}, {safety_lower, "safety_lower"},
+                           {safety_upper, "safety_upper"}, {physical_upper, "physical_upper"},
+                           {epsilon, "epsilon"}})
+    if (std::isnan(v)) fail(member, "is NaN");
+  if (!std::isfinite(epsilon) || epsilon <= 0.0)
+    fail("epsilon", "must be finite and > 0, got " + num(epsilon));
+  if (!hasLower() && !hasUpper()) fail("safety", "a set-based task needs a lower or an upper safety threshold");
+  if (safety_lower == kInf) fail("safety_lower", "must not be +inf");
+  if (safety_upper == -kInf) fail("safety_upper", "must not be -inf");
+  if (hasLower() && !(physical_lower < safety_lower))
+    fail("safety_lower", "must be > physical_lower (" + num(physical_lower) + "), got " + num(safety_lower));
+  if (hasUpper() && !(safety_upper < physical_upper))
+    fail("safety_upper", "must be < physical_upper (" + num(physical_upper) + "), got " + num(safety_upper));
+  if (hasLower() && hasUpper() && !(activationLower() <= activationUpper()))
+    fail("epsilon", "activation thresholds cross: safety_lower + epsilon = " + num(activationLower()) +
+                        " > safety_upper - epsilon = " + num(activationUpper()));
+}
+
+Thresholds Thresholds::lowerOnly(double physical, double safety, double epsilon) {
+  Thresholds t;
+  t.physical_lower = physical;
+  t.safety_lower = safety;
+  t.epsilon = epsilon;
+  return t;
+}
+
+Thresholds Thresholds::upperOnly(double safety, double physical, double epsilon) {
+  Thresholds t;
+  t.safety_upper = safety;
+  t.physical_upper = physical;
+  t.epsilon = epsilon;
+  return t;
+}
+
+Thresholds Thresholds::twoSided(double physical_lower, double safety_lower, double safety_upper,
+                                double physical_upper, double epsilon) {
+  Thresholds t;
+  t.physical_lower = physical_lower;
+  t.safety_lower = safety_lower;
+  t.safety_upper = safety_upper;
+  t.physical_upper = physical_upper;
+  t.epsilon = epsilon;
+  return t;
+}
+
+}  // namespace setik
