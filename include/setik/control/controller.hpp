@@ -60,6 +60,8 @@ class Controller {
   };
   bool solveWith(ControlOutput& output);  // solve for the current inserted_ mask; true = valid
   bool checkValid(const Eigen::VectorXd& qdot) const;
+  bool violates(int task, const Eigen::VectorXd& qdot) const;
+  void keepTrial();  // remember the last trial as the best solution
   void runExhaustive(ControlOutput& output);
   void runBounded(ControlOutput& output);
 
@@ -76,7 +78,7 @@ class Controller {
   std::vector<ZoneSide> side_;
   std::vector<int> zone_list_, combo_;
   Eigen::VectorXd qdot_trial_, qdot_best_;
-  std::vector<LevelDiagnostics> level_trial_;
+  std::vector<LevelDiagnostics> level_trial_, level_best_;
 };
 
 }  // namespace setik

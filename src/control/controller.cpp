@@ -1,0 +1,364 @@
+#include "setik/control/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "setik/error.hpp"
+
+namespace setik {
+
+namespace {
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+std::unique_ptr<Task> makeTask(const TaskConfig& config, const RobotModelPtr& model,
+                               const std::vector<ControlPoint>& points) {
+  return std::visit(
+      Overloaded{
+          [&](const PositionTaskConfig& c) -> std::unique_ptr<Task> { return std::make_unique<PositionTask>(c, *model); },
+          [&](const OrientationTaskConfig& c) -> std::unique_ptr<Task> { return std::make_unique<OrientationTask>(c, *model); },
+          [&](const PoseTaskConfig& c) -> std::unique_ptr<Task> { return std::make_unique<PoseTask>(c, *model); },
+          [&](const PostureTaskConfig& c) -> std::unique_ptr<Task> { return std::make_unique<PostureTask>(c, *model); },
+          [&](const JointLimitTaskConfig& c) -> std::unique_ptr<Task> { return std::make_unique<JointLimitTask>(c, *model); },
+          [&](const WallTaskConfig& c) -> std::unique_ptr<Task> { return std::make_unique<WallTask>(c, *model); },
+          [&](const ObstacleTaskConfig& c) -> std::unique_ptr<Task> {
+            return std::make_unique<ObstacleTask>(c, *model, points);
+          },
+          [&](const ManipulabilityTaskConfig& c) -> std::unique_ptr<Task> {
+            return std::make_unique<ManipulabilityTask>(c, model);
+          },
+          [&](const FieldOfViewTaskConfig& c) -> std::unique_ptr<Task> { return std::make_unique<FieldOfViewTask>(c, *model); }},
+      config);
+}
+
+const ControllerConfig& validated(const ControllerConfig& config, const RobotModelPtr& model) {
+  if (!model) throw Error(config.source, "model", "is null");
+  config.validate(*model);
+  return config;
+}
+
+std::vector<int> levelRows(const ControllerConfig& config, const RobotModelPtr& model) {
+  std::vector<int> rows;
+  for (const auto& level : config.levels) {
+    int m = 0;
+    for (const auto& t : level.tasks) {
+      if (std::holds_alternative<PositionTaskConfig>(t) || std::holds_alternative<OrientationTaskConfig>(t)) m += 3;
+      else if (std::holds_alternative<PoseTaskConfig>(t)) m += 6;
+      else if (std::holds_alternative<PostureTaskConfig>(t)) m += model->dof();
+      else m += 1;
+    }
+    rows.push_back(m);
+  }
+  return rows;
+}
+
+double qdotMaxNorm(const ControllerConfig& config, const RobotModel& model) {
+  return config.solver.max_joint_velocity_norm > 0.0 ? config.solver.max_joint_velocity_norm
+                                                      : config.resolvedVelocityLimits(model).norm();
+}
+}  // namespace
+
+Controller::Controller(RobotModelPtr model, ControllerConfig config)
+    : model_(std::move(model)),
+      config_(validated(config, model_)),
+      kin_(model_),
+      qdot_max_(config_.resolvedVelocityLimits(*model_)),
+      solver_(model_->dof(), levelRows(config_, model_), config_.solver, qdotMaxNorm(config_, *model_)) {
+  const int n = model_->dof();
+  int row = 0, priority = 0;
+  for (std::size_t l = 0; l < config_.levels.size(); ++l)
+    for (const auto& tc : config_.levels[l].tasks) {
+      TaskSlot slot;
+      slot.task = makeTask(tc, model_, config_.control_points);
+      slot.level = static_cast<int>(l);
+      slot.priority = priority++;
+      slot.row = row;
+      row += slot.task->dim();
+      tasks_.push_back(std::move(slot));
+    }
+  value_ = Eigen::VectorXd::Zero(row);
+  error_ = Eigen::VectorXd::Zero(row);
+  ref_ = Eigen::VectorXd::Zero(row);
+  J_ = Eigen::MatrixXd::Zero(row, n);
+  const std::size_t T = tasks_.size();
+  in_zone_.assign(T, 0);
+  inserted_.assign(T, 0);
+  prev_inserted_.assign(T, 0);
+  best_.assign(T, 0);
+  side_.assign(T, ZoneSide::None);
+  zone_list_.reserve(T);
+  combo_.assign(T + 1, 0);
+  qdot_trial_ = Eigen::VectorXd::Zero(n);
+  qdot_best_ = Eigen::VectorXd::Zero(n);
+  level_trial_.assign(config_.levels.size(), LevelDiagnostics{});
+  level_best_.assign(config_.levels.size(), LevelDiagnostics{});
+}
+
+Controller::~Controller() = default;
+Controller::Controller(Controller&&) noexcept = default;
+Controller& Controller::operator=(Controller&&) noexcept = default;
+
+std::optional<int> Controller::findTask(std::string_view name) const {
+  for (std::size_t i = 0; i < tasks_.size(); ++i)
+    if (tasks_[i].task->name() == name) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+int Controller::taskIndex(std::string_view name) const {
+  if (auto i = findTask(name)) return *i;
+  std::string names;
+  for (const auto& t : tasks_) names += (names.empty() ? "" : ", ") + t.task->name();
+  throw Error(config_.source, "task", "unknown task '" + std::string(name) + "' (tasks: " + names + ")");
+}
+
+ControlInput Controller::makeInput() const {
+  ControlInput in;
+  in.q = Eigen::VectorXd::Zero(dof());
+  in.qdot_measured = Eigen::VectorXd::Zero(dof());
+  in.obstacles.assign(config_.control_points.size(), ObstacleInput{});
+  in.goals.resize(tasks_.size());
+  for (std::size_t i = 0; i < tasks_.size(); ++i) {
+    const Task& t = *tasks_[i].task;
+    in.goals[i].desired = Eigen::VectorXd::Zero(t.goalDim());
+    if (t.goalDim() > 0) t.defaultGoal(in.goals[i].desired);
+    in.goals[i].velocity = Eigen::VectorXd::Zero(t.isSetBased() ? 0 : t.dim());
+  }
+  return in;
+}
+
+ControlOutput Controller::makeOutput() const {
+  ControlOutput out;
+  out.qdot = Eigen::VectorXd::Zero(dof());
+  out.tasks.assign(tasks_.size(), TaskDiagnostics{});
+  out.levels.assign(config_.levels.size(), LevelDiagnostics{});
+  out.mode_used = config_.solver.activation;
+  return out;
+}
+
+void Controller::reset() { std::fill(prev_inserted_.begin(), prev_inserted_.end(), 0); }
+
+Status Controller::update(const ControlInput& in, ControlOutput& out) {
+  const int n = dof();
+  const std::size_t T = tasks_.size();
+  auto refuse = [&](Status s) {
+    if (out.qdot.size() == n) out.qdot.setZero();
+    out.status = s;
+    out.hierarchy_solves = 0;
+    out.velocity_scale = 0.0;
+    return s;
+  };
+  // ---- input checks (sizes and finiteness), no allocation
+  if (in.q.size() != n || !in.q.allFinite()) return refuse(Status::InvalidInput);
+  if (out.qdot.size() != n || out.tasks.size() != T || out.levels.size() != config_.levels.size())
+    return refuse(Status::InvalidInput);
+  if (in.obstacles.size() != config_.control_points.size() || in.goals.size() != T)
+    return refuse(Status::InvalidInput);
+  for (std::size_t i = 0; i < T; ++i) {
+    const Task& t = *tasks_[i].task;
+    const TaskGoal& g = in.goals[i];
+    if (g.desired.size() != t.goalDim() || !g.desired.allFinite()) return refuse(Status::InvalidInput);
+    const int vdim = t.isSetBased() ? 0 : t.dim();
+    if (g.velocity.size() != vdim || !g.velocity.allFinite()) return refuse(Status::InvalidInput);
+  }
+
+  // ---- kinematics and task evaluation
+  kin_.update(in.q);
+  const std::span<const ObstacleInput> obstacles(in.obstacles);
+  zone_list_.clear();
+  for (std::size_t i = 0; i < T; ++i) {
+    TaskSlot& s = tasks_[i];
+    Task& t = *s.task;
+    const int m = t.dim();
+    const TaskContext ctx{kin_, in.goals[i], obstacles};
+    auto value = value_.segment(s.row, m);
+    auto err = error_.segment(s.row, m);
+    auto ref = ref_.segment(s.row, m);
+    TaskDiagnostics& d = out.tasks[i];
+    d = TaskDiagnostics{};
+    in_zone_[i] = 0;
+    side_[i] = ZoneSide::None;
+    if (!t.isSetBased()) {
+      t.computeValue(ctx, value);
+      t.computeJacobian(ctx, J_.middleRows(s.row, m));
+      t.computeError(ctx, value, err);
+      for (int r = 0; r < m; ++r) ref[r] = in.goals[i].velocity[r] + t.rowGain(r) * err[r];
+      d.value = m == 1 ? value[0] : value.norm();
+      d.error_norm = err.norm();
+      d.active = true;
+      continue;
+    }
+    if (!t.available(ctx)) {
+      value[0] = std::numeric_limits<double>::infinity();
+      d.value = value[0];
+      d.error_norm = 0.0;
+      continue;
+    }
+    t.computeValue(ctx, value);
+    const Thresholds& th = t.thresholds();
+    const ZoneSide side = th.zone(value[0]);
+    d.value = value[0];
+    d.side = side;
+    if (side == ZoneSide::None) {
+      d.error_norm = 0.0;
+      continue;
+    }
+    t.computeJacobian(ctx, J_.middleRows(s.row, 1));
+    err[0] = th.safety(side) - value[0];
+    ref[0] = t.gain() * err[0];
+    d.error_norm = std::abs(err[0]);
+    d.in_zone = true;
+    in_zone_[i] = 1;
+    side_[i] = side;
+    zone_list_.push_back(static_cast<int>(i));  // capacity reserved: no allocation
+  }
+
+  // ---- set-based activation
+  out.zone_tasks = static_cast<int>(zone_list_.size());
+  out.hierarchy_solves = 0;
+  const bool exhaustive = config_.solver.activation == ActivationMode::Exhaustive &&
+                          out.zone_tasks <= config_.solver.exhaustive_max_zone_tasks;
+  out.mode_used = exhaustive ? ActivationMode::Exhaustive : ActivationMode::Bounded;
+  if (exhaustive) runExhaustive(out);
+  else runBounded(out);
+
+  // ---- result and diagnostics (qdot_best_ is already velocity-scaled)
+  out.qdot = qdot_best_;
+  if (!out.qdot.allFinite()) return refuse(Status::NonFiniteResult);
+  out.inserted_tasks = 0;
+  for (std::size_t i = 0; i < T; ++i) {
+    inserted_[i] = best_[i];
+    prev_inserted_[i] = best_[i];
+    TaskDiagnostics& d = out.tasks[i];
+    const TaskSlot& s = tasks_[i];
+    if (tasks_[i].task->isSetBased()) {
+      d.inserted = best_[i] != 0;
+      d.active = d.inserted;
+      out.inserted_tasks += d.inserted ? 1 : 0;
+      d.velocity = in_zone_[i] ? J_.row(s.row).dot(out.qdot) : 0.0;
+    } else {
+      const int m = s.task->dim();
+      d.velocity = m == 1 ? J_.row(s.row).dot(out.qdot) : (J_.middleRows(s.row, m) * out.qdot).norm();
+    }
+  }
+  for (std::size_t l = 0; l < out.levels.size(); ++l) out.levels[l] = level_best_[l];
+  out.status = Status::Ok;
+  return Status::Ok;
+}
+
+bool Controller::solveWith(ControlOutput& out) {
+  ++out.hierarchy_solves;
+  const int h = numLevels();
+  // Rows per level: equality tasks always, set-based tasks when inserted.
+  std::size_t i = 0;
+  for (int l = 0; l < h; ++l) {
+    int rows = 0;
+    for (std::size_t k = i; k < tasks_.size() && tasks_[k].level == l; ++k) {
+      const Task& t = *tasks_[k].task;
+      if (!t.isSetBased() || inserted_[k]) rows += t.dim();
+    }
+    solver_.setRows(l, rows);
+    auto J = solver_.J(l);
+    auto r = solver_.reference(l);
+    int at = 0;
+    for (; i < tasks_.size() && tasks_[i].level == l; ++i) {
+      const TaskSlot& s = tasks_[i];
+      const int m = s.task->dim();
+      if (s.task->isSetBased() && !inserted_[i]) continue;
+      J.middleRows(at, m) = J_.middleRows(s.row, m);
+      r.segment(at, m) = ref_.segment(s.row, m);
+      at += m;
+    }
+  }
+  solver_.solve(qdot_trial_, level_trial_.data());
+  // Uniform scaling into the joint velocity limits.
+  double scale = 1.0;
+  for (int j = 0; j < dof(); ++j) {
+    const double a = std::abs(qdot_trial_[j]);
+    if (a > qdot_max_[j]) scale = std::min(scale, qdot_max_[j] / a);
+  }
+  qdot_trial_ *= scale;
+  out.velocity_scale = scale;
+  return checkValid(qdot_trial_);
+}
+
+bool Controller::violates(int i, const Eigen::VectorXd& qdot) const {
+  const double v = J_.row(tasks_[static_cast<std::size_t>(i)].row).dot(qdot);
+  const double tol = config_.solver.validity_tolerance;
+  return side_[static_cast<std::size_t>(i)] == ZoneSide::Upper ? v > tol : v < -tol;
+}
+
+bool Controller::checkValid(const Eigen::VectorXd& qdot) const {
+  for (int i : zone_list_)
+    if (!inserted_[static_cast<std::size_t>(i)] && violates(i, qdot)) return false;
+  return true;
+}
+
+void Controller::keepTrial() {
+  qdot_best_ = qdot_trial_;
+  std::copy(inserted_.begin(), inserted_.end(), best_.begin());
+  std::copy(level_trial_.begin(), level_trial_.end(), level_best_.begin());
+}
+
+void Controller::runExhaustive(ControlOutput& out) {
+  const int k = static_cast<int>(zone_list_.size());
+  // Sizes s = 0..k; combinations of size s in lexicographic order of priority ranks (zone_list_
+  // is sorted by priority), i.e. fewest insertions first, then higher-priority insertions first.
+  for (int s = 0; s <= k; ++s) {
+    for (int c = 0; c < s; ++c) combo_[static_cast<std::size_t>(c)] = c;
+    while (true) {
+      std::fill(inserted_.begin(), inserted_.end(), 0);
+      for (int c = 0; c < s; ++c) inserted_[static_cast<std::size_t>(zone_list_[static_cast<std::size_t>(combo_[static_cast<std::size_t>(c)])])] = 1;
+      if (solveWith(out)) {
+        keepTrial();
+        return;
+      }
+      // next combination
+      int c = s - 1;
+      while (c >= 0 && combo_[static_cast<std::size_t>(c)] == k - s + c) --c;
+      if (c < 0) break;
+      ++combo_[static_cast<std::size_t>(c)];
+      for (int d = c + 1; d < s; ++d) combo_[static_cast<std::size_t>(d)] = combo_[static_cast<std::size_t>(d - 1)] + 1;
+    }
+  }
+  // Unreachable: the full set (s = k) is always valid.
+  keepTrial();
+}
+
+void Controller::runBounded(ControlOutput& out) {
+  // Start: the previous cycle's inserted set restricted to the current zone tasks.
+  for (std::size_t i = 0; i < tasks_.size(); ++i)
+    inserted_[i] = (config_.solver.warm_start && prev_inserted_[i] && in_zone_[i]) ? 1 : 0;
+  // Phase 1: insert the highest-priority violator until valid (≤ k + 1 solves).
+  while (true) {
+    if (solveWith(out)) break;
+    int add = -1;
+    for (int i : zone_list_)
+      if (!inserted_[static_cast<std::size_t>(i)] && violates(i, qdot_trial_)) {
+        add = i;
+        break;
+      }
+    if (add < 0) break;  // cannot happen: invalid means some violator exists
+    inserted_[static_cast<std::size_t>(add)] = 1;
+  }
+  keepTrial();
+  double best_scale = out.velocity_scale;
+  // Phase 2: try removing each inserted task once, lowest priority first (≤ k solves).
+  for (auto it = zone_list_.rbegin(); it != zone_list_.rend(); ++it) {
+    const std::size_t i = static_cast<std::size_t>(*it);
+    if (!inserted_[i]) continue;
+    inserted_[i] = 0;
+    if (solveWith(out)) {
+      keepTrial();
+      best_scale = out.velocity_scale;
+    } else {
+      inserted_[i] = 1;
+    }
+  }
+  out.velocity_scale = best_scale;
+}
+
+}  // namespace setik
