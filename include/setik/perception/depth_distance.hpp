@@ -1,0 +1,102 @@
+#pragma once
+// DepthDistanceEvaluator — minimum distance from control points to the obstacles seen in a
+// (self-filtered) depth image, in depth space (Flacco et al. 2015; paper Section III;
+// DESIGN.md §3). No point cloud is built: each control point visits only its window.
+//
+// Definitions (camera frame C; r(u,v) = the pixel's unit-depth ray, so the pixel's point at
+// depth d is d·r(u,v); distortion is exact through r):
+//  * P = X_CB p_B, its depth d_p = P.z.
+//  * A pixel is VALID when its depth d_o is finite, > min_valid_depth_m and <= max_valid_depth_m
+//    (0 and NaN are invalid). Invalid pixels are skipped (counted in pixels_invalid).
+//  * Occlusion rule: the space behind a measured pixel is unknown and taken as occupied; the
+//    pixel's candidate point is O = max(d_o, d_p)·r(u,v) (for d_o < d_p, the point of its
+//    shadow at P's depth). Then v = O − P is exactly Flacco's
+//    v_x = ((o_x−c_x) d_o' − (p_x−c_x) d_p)/f_x etc. with d_o' = max(d_o, d_p) (undistorted).
+//  * Region of surveillance S: the cube of side 2ρ centred at P, axis-aligned in C. Examined
+//    pixels: those inside the pixel bounding box of S's projection (S clipped to z > 0) whose
+//    effective depth max(d_o, d_p) lies in [d_p − ρ, d_p + ρ], i.e. d_o <= d_p + ρ. With
+//    shadows_from_any_depth = false the raw d_o itself must lie in [d_p − ρ, d_p + ρ]
+//    (the literal reading: an occluder nearer than d_p − ρ is then ignored — unsafe for a
+//    camera blocked close up, hence not the default).
+//  * Result: the candidate in S nearest to P; `found` when its distance <= ρ (candidates in
+//    the cube's corners beyond ρ are not reported). The window is further restricted to the
+//    projection of the ball of radius ρ, which changes nothing in the result.
+//  * P behind the camera or outside the image: the part of S in front of the camera is still
+//    searched with the same rule (for d_p <= 0 every candidate is simply d_o·r). If S lies
+//    entirely behind the camera nothing is examined (found = false, pixels_in_window = 0).
+//  * All-invalid frames / unknown pixels: invalid pixels contribute nothing, so an all-invalid
+//    frame yields found = false with pixels_invalid == pixels_in_window. This is NOT evidence
+//    of free space: callers decide (see pixels_valid / pixels_invalid). A camera blocked close
+//    up by a measured surface (d_o < d_p) casts its shadow over P: distance ≈ 0.
+// No heap allocation in evaluate().
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <limits>
+#include <span>
+
+#include "setik/control_point.hpp"
+#include "setik/kinematics.hpp"
+#include "setik/perception/camera.hpp"
+#include "setik/render/image.hpp"
+
+namespace setik {
+
+struct DepthDistanceOptions {
+  double rho_m = 0.5;                 // half side of the region of surveillance [m]
+  double min_valid_depth_m = 0.0;     // depths <= this are invalid [m]
+  double max_valid_depth_m = std::numeric_limits<double>::infinity();  // depths above: invalid
+  bool shadows_from_any_depth = true;  // see above
+  void validate() const;               // throws setik::Error("DepthDistanceOptions", field, reason)
+};
+
+struct PointDistance {
+  bool found = false;                  // an obstacle point within rho_m
+  double distance_m = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d p_C_obstacle = Eigen::Vector3d::Zero();  // closest point O, camera frame [m]
+  Eigen::Vector3d p_B_obstacle = Eigen::Vector3d::Zero();  // the same in the base frame [m]
+  int u = -1, v = -1;                  // O's pixel
+  bool shadow = false;                 // O is a shadow point (its pixel's d_o < d_p)
+  int camera = -1;                     // index of the camera that saw O (fused results)
+  // The control point itself.
+  Eigen::Vector3d p_C_point = Eigen::Vector3d::Zero();
+  bool point_projects = false;         // d_p > 0 and its projection lies inside the image
+  Eigen::Vector2d point_pixel = Eigen::Vector2d::Zero();
+  // Diagnostics of the examined window (summed over cameras when fused).
+  int pixels_in_window = 0;            // pixels of the window
+  int pixels_invalid = 0;              // of those, invalid (0, NaN, out of range)
+  int pixels_examined = 0;             // valid pixels in the depth window
+  int pixels_valid() const { return pixels_in_window - pixels_invalid; }
+};
+
+class DepthDistanceEvaluator {
+ public:
+  // Keeps its own copy of the camera model.
+  explicit DepthDistanceEvaluator(const CameraModel& camera, DepthDistanceOptions options = {});
+
+  // One point p_B [m, base frame]; X_BC = camera pose in the base frame.
+  // Throws setik::Error if the depth image's size differs from the camera's.
+  PointDistance evaluate(const DepthImage& depth, const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& p_B,
+                         int camera_index = 0) const;
+  // Many points; out.size() must equal p_B.size().
+  void evaluate(const DepthImage& depth, const Eigen::Isometry3d& X_BC, std::span<const Eigen::Vector3d> p_B,
+                std::span<PointDistance> out, int camera_index = 0) const;
+  // Control points of a robot whose kinematics are up to date.
+  void evaluate(const DepthImage& depth, const Eigen::Isometry3d& X_BC, const Kinematics& kinematics,
+                std::span<const ControlPoint> points, std::span<PointDistance> out, int camera_index = 0) const;
+
+  const CameraModel& camera() const { return camera_; }
+  const DepthDistanceOptions& options() const { return options_; }
+
+  // The examined pixel window of a control point at p_C (inclusive bounds); false if empty.
+  bool window(const Eigen::Vector3d& p_C, int& u0, int& u1, int& v0, int& v1) const;
+
+ private:
+  CameraModel camera_;
+  DepthDistanceOptions options_;
+};
+
+// Several cameras: keep, per point, the nearer of `camera_result` and `fused` (found beats
+// not found); window counts are summed. Sizes must match.
+void fuseMinimum(std::span<const PointDistance> camera_result, std::span<PointDistance> fused);
+
+}  // namespace setik

@@ -1,0 +1,133 @@
+#pragma once
+// Test/benchmark support for perception: camera placement, rendering of the robot's own
+// geometry, distances to primitives, and the brute-force point-cloud reference of the
+// depth-space distance. Independent of the library's evaluator code.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "setik/kinematics.hpp"
+#include "setik/perception/camera.hpp"
+#include "setik/render/depth_renderer.hpp"
+#include "setik/render/image.hpp"
+
+namespace setik::test_support {
+
+// Optical-frame camera pose X_BC at `eye` looking at `target` (z forward, x right, y down),
+// `up` roughly up in the parent frame.
+inline Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                                const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ()) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(up).normalized();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(0) = x;
+  X.linear().col(1) = y;
+  X.linear().col(2) = z;
+  X.translation() = eye;
+  return X;
+}
+
+inline Eigen::Isometry3d translation(const Eigen::Vector3d& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = p;
+  return X;
+}
+
+// Draws the robot's visual (or collision) shapes with id = kRobotId + link index.
+constexpr int kRobotId = 1000;
+inline void drawRobot(DepthRenderer& r, const Kinematics& kin, const Eigen::Isometry3d& X_CB, bool visual) {
+  const RobotModel& m = kin.model();
+  for (int i = 0; i < m.numLinks(); ++i)
+    for (const Shape& s : visual ? m.link(i).visual : m.link(i).collision)
+      r.draw(s, X_CB * kin.X_B_link(i) * s.X_parent_shape, kRobotId + i);
+}
+
+// Euclidean distance from p (shape frame) to a solid primitive (0 inside).
+inline double distanceToShape(const Shape& s, const Eigen::Vector3d& p) {
+  switch (s.type) {
+    case ShapeType::Box: {
+      const Eigen::Vector3d q = (p.cwiseAbs() - 0.5 * s.box_size_m).cwiseMax(0.0);
+      return q.norm();
+    }
+    case ShapeType::Sphere: return std::max(0.0, p.norm() - s.radius_m);
+    case ShapeType::Cylinder: {
+      const double radial = std::max(0.0, std::hypot(p.x(), p.y()) - s.radius_m);
+      const double axial = std::max(0.0, std::abs(p.z()) - 0.5 * s.length_m);
+      return std::hypot(radial, axial);
+    }
+    case ShapeType::Capsule: {
+      const double z = std::clamp(p.z(), -0.5 * s.length_m, 0.5 * s.length_m);
+      return std::max(0.0, (p - Eigen::Vector3d(0, 0, z)).norm() - s.radius_m);
+    }
+  }
+  return 0;
+}
+
+// Distance from p_B to the robot's visual geometry.
+inline double distanceToRobot(const Kinematics& kin, const Eigen::Vector3d& p_B, bool visual = true) {
+  double best = std::numeric_limits<double>::infinity();
+  const RobotModel& m = kin.model();
+  for (int i = 0; i < m.numLinks(); ++i)
+    for (const Shape& s : visual ? m.link(i).visual : m.link(i).collision)
+      best = std::min(best, distanceToShape(s, (kin.X_B_link(i) * s.X_parent_shape).inverse() * p_B));
+  return best;
+}
+
+// Brute force: back-project EVERY valid pixel into a point cloud (camera frame), then apply
+// the occlusion rule and the region of surveillance point by point.
+struct BruteForceResult {
+  bool found = false;
+  double distance_m = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d p_C = Eigen::Vector3d::Zero();
+};
+
+class BruteForceDistance {
+ public:
+  BruteForceDistance(const CameraModel& cam, double rho, double min_valid = 0.0,
+                     double max_valid = std::numeric_limits<double>::infinity(), bool any_depth = true)
+      : cam_(cam), rho_(rho), min_(min_valid), max_(max_valid), any_depth_(any_depth) {}
+
+  // Point cloud of the valid pixels: (ray, depth) — the cloud is rebuilt per frame.
+  void setFrame(const DepthImage& depth) {
+    cloud_.clear();
+    for (int v = 0; v < cam_.height(); ++v)
+      for (int u = 0; u < cam_.width(); ++u) {
+        const double d = depth.at(u, v);
+        if (!(d > min_ && d <= max_) || std::isnan(cam_.rayX(u, v))) continue;
+        cloud_.push_back({cam_.rayX(u, v) * d, cam_.rayY(u, v) * d, d});
+      }
+  }
+  BruteForceResult query(const Eigen::Vector3d& P) const {
+    BruteForceResult r;
+    double best = rho_ * rho_;
+    for (const Eigen::Vector3d& q : cloud_) {
+      const double d = q.z();
+      if (d > P.z() + rho_) continue;
+      if (!any_depth_ && d < P.z() - rho_) continue;
+      // Occlusion rule: slide the point along its ray to P's depth when it is nearer.
+      const Eigen::Vector3d O = d < P.z() ? Eigen::Vector3d(q * (P.z() / d)) : q;
+      const Eigen::Vector3d v = O - P;
+      if (v.cwiseAbs().maxCoeff() > rho_) continue;  // the cube
+      const double d2 = v.squaredNorm();
+      if (d2 <= best) {
+        best = d2;
+        r.found = true;
+        r.p_C = O;
+      }
+    }
+    if (r.found) r.distance_m = std::sqrt(best);
+    return r;
+  }
+  std::size_t cloudSize() const { return cloud_.size(); }
+
+ private:
+  const CameraModel& cam_;
+  double rho_, min_, max_;
+  bool any_depth_;
+  std::vector<Eigen::Vector3d> cloud_;
+};
+
+}  // namespace setik::test_support
