@@ -11,6 +11,7 @@
 #include <string>
 
 #include "setik/error.hpp"
+#include "setik/kinematics.hpp"
 #include "setik/robot_model.hpp"
 
 namespace {
@@ -333,6 +334,18 @@ TEST(RobotModel, MissingFileIsAnError) {
   const std::string path = kData + "/does_not_exist.urdf";
   EXPECT_THAT(errorOf([&] { RobotModel::fromUrdfFile(path); }), AllOf(HasSubstr(path), HasSubstr("cannot open")));
   EXPECT_THAT(errorOf([] { RobotModel::fromUrdfFile(kData); }), AllOf(HasSubstr(kData), HasSubstr("directory")));
+}
+
+TEST(Kinematics, RejectsWrongSizeAndNullModel) {
+  auto m = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(kJaco));
+  setik::Kinematics kin(m);
+  EXPECT_THAT(errorOf([&] { kin.update(Eigen::VectorXd::Zero(6)); }), AllOf(HasSubstr("size 6"), HasSubstr("7")));
+  EXPECT_THAT(errorOf([] { setik::Kinematics k(nullptr); }), HasSubstr("null"));
+  // A zero-joint chain is a valid (rigid) model.
+  auto rigid = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(kJaco, "j2s7s300_link_7"));
+  setik::Kinematics k0(rigid);
+  k0.update(Eigen::VectorXd(0));
+  EXPECT_TRUE(k0.X_B_tip().translation().isApprox(Eigen::Vector3d(0, 0, -0.16)));
 }
 
 TEST(RobotModel, DirectConstructionNeedsALink) {
