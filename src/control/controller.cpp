@@ -141,7 +141,7 @@ ControlOutput Controller::makeOutput() const {
 
 void Controller::reset() { std::fill(prev_inserted_.begin(), prev_inserted_.end(), 0); }
 
-Status Controller::update(const ControlInput& in, ControlOutput& out) {
+Status Controller::evaluate(const ControlInput& in, ControlOutput& out) {
   const int n = dof();
   const std::size_t T = tasks_.size();
   auto refuse = [&](Status s) {
@@ -216,22 +216,57 @@ Status Controller::update(const ControlInput& in, ControlOutput& out) {
     zone_list_.push_back(static_cast<int>(i));  // capacity reserved: no allocation
   }
 
-  // ---- set-based activation
   out.zone_tasks = static_cast<int>(zone_list_.size());
   out.hierarchy_solves = 0;
+  return Status::Ok;
+}
+
+Status Controller::update(const ControlInput& in, ControlOutput& out) {
+  if (const Status s = evaluate(in, out); s != Status::Ok) return s;
+  // ---- set-based activation
   const bool exhaustive = config_.solver.activation == ActivationMode::Exhaustive &&
                           out.zone_tasks <= config_.solver.exhaustive_max_zone_tasks;
   out.mode_used = exhaustive ? ActivationMode::Exhaustive : ActivationMode::Bounded;
   if (exhaustive) runExhaustive(out);
   else runBounded(out);
 
+  out.valid = true;
+  return finish(out);
+}
+
+Status Controller::updateWithInserted(const ControlInput& in, std::span<const char> inserted,
+                                      ControlOutput& out) {
+  if (inserted.size() != tasks_.size()) {
+    if (out.qdot.size() == dof()) out.qdot.setZero();
+    out.status = Status::InvalidInput;
+    return out.status;
+  }
+  if (const Status s = evaluate(in, out); s != Status::Ok) return s;
+  for (std::size_t i = 0; i < tasks_.size(); ++i) inserted_[i] = (inserted[i] && in_zone_[i]) ? 1 : 0;
+  out.valid = solveWith(out);
+  keepTrial();
+  const ActivationMode used = out.mode_used;
+  std::copy(prev_inserted_.begin(), prev_inserted_.end(), inserted_.begin());  // keep the warm start
+  const Status s = finish(out, /*remember=*/false);
+  out.mode_used = used;
+  return s;
+}
+
+Status Controller::finish(ControlOutput& out, bool remember) {
+  const int n = dof();
+  const std::size_t T = tasks_.size();
   // ---- result and diagnostics (qdot_best_ is already velocity-scaled)
   out.qdot = qdot_best_;
-  if (!out.qdot.allFinite()) return refuse(Status::NonFiniteResult);
+  if (!out.qdot.allFinite()) {
+    out.qdot.setZero();
+    out.status = Status::NonFiniteResult;
+    out.velocity_scale = 0.0;
+    return out.status;
+  }
+  (void)n;
   out.inserted_tasks = 0;
   for (std::size_t i = 0; i < T; ++i) {
-    inserted_[i] = best_[i];
-    prev_inserted_[i] = best_[i];
+    if (remember) prev_inserted_[i] = best_[i];
     TaskDiagnostics& d = out.tasks[i];
     const TaskSlot& s = tasks_[i];
     if (tasks_[i].task->isSetBased()) {

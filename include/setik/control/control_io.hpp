@@ -39,6 +39,7 @@ struct ControlOutput {
   int zone_tasks = 0;                      // k
   int inserted_tasks = 0;
   ActivationMode mode_used = ActivationMode::Bounded;
+  bool valid = true;                       // validity rule holds (always, from update())
   std::vector<TaskDiagnostics> tasks;      // index = task index
   std::vector<LevelDiagnostics> levels;    // index = level
 };

@@ -12,6 +12,7 @@
 // It makes no heap allocation. Not thread-safe (one controller per control thread).
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,6 +49,11 @@ class Controller {
   ControlOutput makeOutput() const;
 
   Status update(const ControlInput& input, ControlOutput& output);
+  // Same cycle with a forced set of inserted zone tasks (inserted[i] for task i; entries of
+  // tasks not in their zone are ignored) instead of the activation search. output.valid tells
+  // whether the validity rule holds. Does not change the warm start. For tests and analysis.
+  Status updateWithInserted(const ControlInput& input, std::span<const char> inserted,
+                            ControlOutput& output);
   // Forget the warm start (the previous cycle's inserted set).
   void reset();
 
@@ -58,6 +64,8 @@ class Controller {
     int priority = 0;        // global rank: 0 = highest (level order, then order in level)
     int row = 0;             // first row in the all-rows buffers
   };
+  Status evaluate(const ControlInput& input, ControlOutput& output);  // checks, tasks, zones
+  Status finish(ControlOutput& output, bool remember = true);        // command + diagnostics
   bool solveWith(ControlOutput& output);  // solve for the current inserted_ mask; true = valid
   bool checkValid(const Eigen::VectorXd& qdot) const;
   bool violates(int task, const Eigen::VectorXd& qdot) const;
