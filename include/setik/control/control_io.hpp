@@ -6,6 +6,7 @@
 
 #include "setik/control/hierarchy_solver.hpp"
 #include "setik/control/solver_config.hpp"
+#include "setik/control/safety_diagnostics.hpp"
 #include "setik/control/status.hpp"
 #include "setik/tasks/task.hpp"
 
@@ -42,6 +43,7 @@ struct ControlOutput {
   bool valid = true;                       // validity rule holds (always, from update())
   std::vector<TaskDiagnostics> tasks;      // index = task index
   std::vector<LevelDiagnostics> levels;    // index = level
+  SafetyDiagnostics safety;                // filled by SafetySupervisor::update (issue 5)
 };
 
 }  // namespace setik

@@ -26,6 +26,9 @@ struct ObstacleInput {
   Eigen::Vector3d p_B_obstacle = Eigen::Vector3d::Zero();  // O_i [m, base frame]
   bool valid = false;    // false: nothing within the surveillance region (task out of its zone)
   double stamp = 0.0;    // time of the depth frame it came from [s] (for fault handling)
+  bool unknown = false;  // perception could not see P's surroundings (window mostly invalid,
+                         // own pixel unknown): unknown space, treated as occupied by the
+                         // SafetySupervisor (docs/safety.md), never as free space
 };
 
 // The per-cycle goal of one task. Sized by the Controller (see Task::goalDim()/dim()); set its

@@ -1,0 +1,87 @@
+#pragma once
+// SafetySupervisor — fault handling around a Controller (issue 5; policy in docs/safety.md).
+//
+//   setik::Controller controller(model, config);
+//   setik::SafetySupervisor safety(controller);            // SafetyConfig defaults
+//   loop: fill `in` (q, time, obstacles with stamps and unknown flags, goals);
+//         setik::Status s = safety.update(controller, in, out);   // instead of controller.update
+//         send(out.qdot);           // always finite; zero or a bounded stop on a fault
+//
+// Per cycle, in this order:
+//  1. Joint state. q (and time, measured q̇) with NaN/Inf, or q farther from the last ACCEPTED
+//     state than  jump_ratio · q̇max_j · (t − t_accepted) + jump_abs_rad  (continuous joints
+//     compared modulo 2π): the cycle is refused — q̇ = 0, Status InvalidInput / StateJump,
+//     nothing of it reaches the controller or the accepted state.
+//  2. Perception. With control points, the data is stale when input.time minus the NEWEST
+//     obstacle stamp exceeds perception_timeout_s (no new frame, or frames older than that,
+//     or a stamp in the future by more than the timeout). A control point whose obstacle
+//     input is flagged unknown (ObstacleInput::unknown: its surroundings could not be seen) or
+//     holds a non-finite point is treated as occupied space of unknown distance.
+//  3. The controller runs (its diagnostics stay available). If it refuses the cycle, q̇ = 0.
+//  4. On a perception fault: stop with bounded deceleration — q̇ = s·q̇_last with the largest
+//     joint speed reduced by at most max_deceleration·dt per cycle (every joint decelerates at
+//     ≤ max_deceleration, the direction is kept); harder only when a joint would otherwise
+//     cross its position limit. Then hold q̇ = 0 until the fault clears. A stop always runs
+//     to zero before resuming. Resume: the controller's command scaled uniformly so that its
+//     largest joint speed grows by at most max_acceleration·dt per cycle (a positive uniform
+//     scale keeps the set-based decisions valid). After a refused cycle the same ramp applies.
+// Status: Ok (Normal, Resuming), PerceptionStale (stopping/holding, stale data), Stopping
+// (stopping/holding for unknown space or a stop request), InvalidInput / StateJump /
+// NonFiniteResult (refused). ControlOutput::safety says the state and every reason.
+// No heap allocation per cycle. Not thread-safe (one per control thread, like the Controller).
+#include <Eigen/Core>
+#include <string>
+
+#include "setik/control/control_io.hpp"
+#include "setik/control/safety_diagnostics.hpp"
+#include "setik/control/status.hpp"
+
+namespace setik {
+
+class Controller;
+
+struct SafetyConfig {
+  double perception_timeout_s = 0.100;  // max age of the newest obstacle data [s]
+  double max_deceleration = 3.0;        // [rad/s²] per joint while stopping (uniform scale)
+  double max_acceleration = 1.0;        // [rad/s²] of the largest joint speed while resuming
+  double jump_ratio = 1.5;              // tolerance factor on q̇max·Δt for the jump check
+  double jump_abs_rad = 0.01;           // plus this absolute tolerance [rad|m]
+  bool check_perception = true;         // stale / unknown checks (only with control points)
+  bool stop_on_unknown = true;          // unknown surroundings of a control point → stop
+  // Throws setik::Error(source, "safety.<field>", reason).
+  void validate(const std::string& source = "safety config") const;
+};
+
+class SafetySupervisor {
+ public:
+  explicit SafetySupervisor(const Controller& controller, SafetyConfig config = {});
+
+  // One supervised cycle (see above). `controller` must be the one given at construction.
+  Status update(Controller& controller, const ControlInput& input, ControlOutput& output);
+  // Operator stop: while on, the arm is stopped with bounded deceleration and held
+  // (reason kStopRequested is not a fault of the input; Status Stopping).
+  void requestStop(bool on) { stop_requested_ = on; }
+  // Forget the accepted state and the last command (e.g. after re-homing the arm).
+  void reset();
+
+  const SafetyConfig& config() const { return config_; }
+  SafetyState state() const { return state_; }
+  const Eigen::VectorXd& lastCommand() const { return qdot_last_; }
+
+ private:
+  Status refuse(ControlOutput& out, Status status, double time);
+  void stopStep(const ControlInput& in, ControlOutput& out, double dt);
+
+  SafetyConfig config_;
+  int n_ = 0;
+  int num_points_ = 0;
+  Eigen::VectorXd qdot_max_, lower_, upper_;
+  Eigen::Array<bool, Eigen::Dynamic, 1> continuous_;
+  Eigen::VectorXd q_accepted_, qdot_last_;
+  double t_accepted_ = 0.0, t_cmd_ = 0.0;
+  bool has_accepted_ = false, has_cmd_ = false;
+  bool stop_requested_ = false;
+  SafetyState state_ = SafetyState::Normal;
+};
+
+}  // namespace setik

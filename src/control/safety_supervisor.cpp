@@ -1,0 +1,228 @@
+#include "setik/control/safety_supervisor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "setik/control/controller.hpp"
+#include "setik/error.hpp"
+
+namespace setik {
+
+const char* toString(SafetyState state) {
+  switch (state) {
+    case SafetyState::Normal: return "normal";
+    case SafetyState::Stopping: return "stopping";
+    case SafetyState::Holding: return "holding";
+    case SafetyState::Resuming: return "resuming";
+    case SafetyState::Refused: return "refused";
+  }
+  return "?";
+}
+
+std::string reasonsToString(std::uint32_t reasons) {
+  using namespace safety_reason;
+  static constexpr struct { std::uint32_t bit; const char* name; } kNames[] = {
+      {kPerceptionStale, "perception_stale"}, {kObstacleUnknown, "obstacle_unknown"},
+      {kStateNonFinite, "state_non_finite"},  {kStateJump, "state_jump"},
+      {kControllerError, "controller_error"}, {kObstacleNonFinite, "obstacle_non_finite"},
+      {kStopRequested, "stop_requested"}};
+  std::string s;
+  for (const auto& n : kNames)
+    if (reasons & n.bit) s += (s.empty() ? "" : "|") + std::string(n.name);
+  return s.empty() ? "none" : s;
+}
+
+void SafetyConfig::validate(const std::string& source) const {
+  auto positive = [&](double v, const char* field) {
+    if (!std::isfinite(v) || v <= 0) throw Error(source, std::string("safety.") + field, "must be finite and > 0");
+  };
+  positive(perception_timeout_s, "perception_timeout_s");
+  positive(max_deceleration, "max_deceleration_rad_s2");
+  positive(max_acceleration, "max_acceleration_rad_s2");
+  if (!std::isfinite(jump_ratio) || jump_ratio < 1.0)
+    throw Error(source, "safety.jump_ratio", "must be finite and >= 1 (1 = exactly the velocity limits)");
+  if (!std::isfinite(jump_abs_rad) || jump_abs_rad < 0)
+    throw Error(source, "safety.jump_abs_rad", "must be finite and >= 0");
+}
+
+SafetySupervisor::SafetySupervisor(const Controller& controller, SafetyConfig config)
+    : config_(config) {
+  config_.validate();
+  n_ = controller.dof();
+  num_points_ = controller.numControlPoints();
+  qdot_max_ = controller.velocityLimits();
+  lower_.resize(n_);
+  upper_.resize(n_);
+  continuous_.resize(n_);
+  const auto& joints = controller.model().joints();
+  for (int j = 0; j < n_; ++j) {
+    const auto& ji = joints[static_cast<std::size_t>(j)];
+    lower_[j] = ji.lower;
+    upper_[j] = ji.upper;
+    continuous_[j] = ji.type == JointType::Continuous;
+  }
+  q_accepted_ = Eigen::VectorXd::Zero(n_);
+  qdot_last_ = Eigen::VectorXd::Zero(n_);
+}
+
+void SafetySupervisor::reset() {
+  has_accepted_ = false;
+  has_cmd_ = false;
+  qdot_last_.setZero();
+  state_ = SafetyState::Normal;
+}
+
+Status SafetySupervisor::refuse(ControlOutput& out, Status status, double time) {
+  if (out.qdot.size() == n_) out.qdot.setZero();
+  out.status = status;
+  out.velocity_scale = 0.0;
+  out.safety.state = SafetyState::Refused;
+  out.safety.speed_envelope = 0.0;
+  qdot_last_.setZero();
+  if (std::isfinite(time)) {
+    t_cmd_ = time;
+    has_cmd_ = true;
+  }
+  state_ = SafetyState::Refused;
+  return status;
+}
+
+// Bounded-deceleration stop along the last command's direction.
+void SafetySupervisor::stopStep(const ControlInput& in, ControlOutput& out, double dt) {
+  const double m = qdot_last_.lpNorm<Eigen::Infinity>();
+  double envelope = std::max(0.0, m - config_.max_deceleration * dt);
+  double s = m > 0 ? envelope / m : 0.0;
+  // Position-limit guard: never carry a joint across its limit while stopping; decelerate
+  // harder when the bounded stop would not end before it (same direction, smaller scale).
+  const double a = config_.max_deceleration;
+  for (int j = 0; j < n_ && s > 0; ++j) {
+    const double v = qdot_last_[j];
+    if (v == 0.0 || continuous_[j]) continue;
+    const double room = v > 0 ? upper_[j] - in.q[j] : in.q[j] - lower_[j];  // [rad]
+    if (!std::isfinite(room)) continue;
+    const double r = room - std::abs(v) * s * dt;  // what is left after this cycle
+    if (r <= 0) {
+      s = 0.0;
+      break;
+    }
+    const double v_ok = std::sqrt(2.0 * a * r);  // speed that stops within r at a
+    s = std::min(s, v_ok / std::abs(v));
+  }
+  out.qdot = qdot_last_ * s;
+  envelope = out.qdot.lpNorm<Eigen::Infinity>();
+  out.velocity_scale = s;
+  out.safety.speed_envelope = envelope;
+  out.safety.state = envelope > 0 ? SafetyState::Stopping : SafetyState::Holding;
+}
+
+Status SafetySupervisor::update(Controller& controller, const ControlInput& in, ControlOutput& out) {
+  using namespace safety_reason;
+  out.safety = SafetyDiagnostics{};
+  if (out.qdot.size() != n_ || controller.dof() != n_) {
+    out.safety.reasons |= kControllerError;
+    return refuse(out, Status::InvalidInput, in.time);
+  }
+
+  // ---- 1. joint state
+  const bool finite_state = in.q.size() == n_ && in.q.allFinite() && std::isfinite(in.time) &&
+                            (!in.has_qdot_measured || in.qdot_measured.allFinite());
+  if (!finite_state) {
+    out.safety.reasons |= kStateNonFinite;
+    return refuse(out, Status::InvalidInput, in.time);
+  }
+  if (has_accepted_) {
+    const double dt_acc = std::max(0.0, in.time - t_accepted_);
+    double worst = 0.0;
+    int worst_j = -1;
+    for (int j = 0; j < n_; ++j) {
+      double dq = in.q[j] - q_accepted_[j];
+      if (continuous_[j]) dq = std::remainder(dq, 2.0 * std::numbers::pi);
+      const double allowed = config_.jump_ratio * qdot_max_[j] * dt_acc + config_.jump_abs_rad;
+      const double ratio = std::abs(dq) / allowed;
+      if (ratio > worst) {
+        worst = ratio;
+        worst_j = j;
+      }
+    }
+    out.safety.jump_ratio = worst;
+    out.safety.worst_joint_jump = worst_j;
+    if (worst > 1.0) {
+      out.safety.reasons |= kStateJump;
+      return refuse(out, Status::StateJump, in.time);
+    }
+  }
+  q_accepted_ = in.q;
+  t_accepted_ = in.time;
+  has_accepted_ = true;
+
+  // ---- 2. perception
+  std::uint32_t fault = kNone;
+  if (config_.check_perception && num_points_ > 0 && static_cast<int>(in.obstacles.size()) == num_points_) {
+    double newest = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < num_points_; ++i) {
+      const ObstacleInput& o = in.obstacles[static_cast<std::size_t>(i)];
+      newest = std::max(newest, o.stamp);
+      const bool non_finite = o.valid && !o.p_B_obstacle.allFinite();
+      if (non_finite) fault |= kObstacleNonFinite;
+      if ((o.unknown && config_.stop_on_unknown) || non_finite) {
+        if (out.safety.first_unknown_point < 0) out.safety.first_unknown_point = i;
+        ++out.safety.unknown_points;
+      }
+    }
+    const double age = in.time - newest;
+    out.safety.perception_age_s = std::isfinite(age) ? age : std::numeric_limits<double>::infinity();
+    constexpr double kClockEps = 1e-9;  // [s] rounding of sums of control periods
+    if (!(age <= config_.perception_timeout_s + kClockEps) || age < -config_.perception_timeout_s)
+      fault |= kPerceptionStale;
+    if (out.safety.unknown_points > 0 && config_.stop_on_unknown) fault |= kObstacleUnknown;
+  }
+  if (stop_requested_) fault |= kStopRequested;
+  out.safety.reasons |= fault;
+
+  // ---- 3. the controller (diagnostics kept even when its command is overridden)
+  const Status cs = controller.update(in, out);
+  const double dt = has_cmd_ ? std::clamp(in.time - t_cmd_, 0.0, 1.0) : 0.0;
+  if (cs != Status::Ok && fault == kNone) {
+    out.safety.reasons |= kControllerError;
+    return refuse(out, cs, in.time);
+  }
+
+  // ---- 4. stop / hold / resume
+  Status status = Status::Ok;
+  const bool stopping = state_ == SafetyState::Stopping;
+  if (fault != kNone || (stopping && qdot_last_.lpNorm<Eigen::Infinity>() > 0)) {
+    // A fault, or a stop still running after its fault cleared: it runs to zero first.
+    stopStep(in, out, dt);
+    status = (fault & kPerceptionStale) ? Status::PerceptionStale : Status::Stopping;
+  } else if (state_ != SafetyState::Normal) {
+    // Resuming from rest (Holding / Refused / a finished stop) with bounded acceleration.
+    const double envelope = qdot_last_.lpNorm<Eigen::Infinity>() + config_.max_acceleration * dt;
+    const double mc = out.qdot.lpNorm<Eigen::Infinity>();
+    if (mc > envelope) {
+      const double s = envelope / mc;
+      out.qdot *= s;
+      out.velocity_scale *= s;
+      out.safety.state = SafetyState::Resuming;
+    } else {
+      out.safety.state = SafetyState::Normal;
+    }
+    out.safety.speed_envelope = envelope;
+  } else {
+    out.safety.state = SafetyState::Normal;
+    out.safety.speed_envelope = out.qdot.lpNorm<Eigen::Infinity>();
+  }
+  if (!out.qdot.allFinite()) {  // cannot happen (finite inputs), but never send NaN
+    out.safety.reasons |= kControllerError;
+    return refuse(out, Status::NonFiniteResult, in.time);
+  }
+  out.status = status;
+  state_ = out.safety.state;
+  qdot_last_ = out.qdot;
+  t_cmd_ = in.time;
+  has_cmd_ = true;
+  return status;
+}
+
+}  // namespace setik
