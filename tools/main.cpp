@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "setik 0.1.0");
   setik::cli::addInspect(app);
+  setik::cli::addDistances(app);
+  setik::cli::addRun(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

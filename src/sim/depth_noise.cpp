@@ -55,7 +55,9 @@ void DepthNoiseModel::apply(DepthImage& depth, std::uint64_t seed, std::uint64_t
   int left = 0;
   for (std::size_t i = 0; i < n; ++i) {
     float z = d[i];
-    if (!(z > 0.0f)) {
+    // Out of the sensor's range: no return at all (checked before the noise, which grows
+    // with z and would otherwise scatter far surfaces into the valid range).
+    if (!(z >= zmin && z <= zmax)) {
       d[i] = 0.0f;
       continue;
     }

@@ -43,13 +43,12 @@ struct GoalSpec {
   int laps = 1;                                   // how many times the list is gone through
 };
 
-// Perception settings (self-filter and depth-space distances).
+// Perception settings (self-filter of the robot's collision geometry, depth-space distances).
 struct PerceptionSpec {
   double rho_m = 0.5;                 // half side of the region of surveillance [m]
   double filter_scale = 1.0;          // robot geometry inflation (scale about the centre)
   double filter_padding_m = 0.03;     // and padding [m]
   double filter_tolerance_m = 0.05;   // a pixel is the robot's when d > d_virtual − t [m]
-  bool use_collision_geometry = true; // the filter renders collision (else visual) shapes
 };
 
 struct Scenario {

@@ -1,0 +1,34 @@
+#pragma once
+// RunLog — the per-control-step record of a simulation run, as named columns of numbers
+// (written as DIR/log.csv by `setik run`). Rows are appended in place; the column set is
+// fixed when the log is created.
+#include <string>
+#include <vector>
+
+namespace setik::sim {
+
+class RunLog {
+ public:
+  RunLog() = default;
+  explicit RunLog(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+
+  const std::vector<std::string>& columns() const { return columns_; }
+  int numColumns() const { return static_cast<int>(columns_.size()); }
+  std::size_t numRows() const { return columns_.empty() ? 0 : data_.size() / columns_.size(); }
+  int column(const std::string& name) const;  // index, -1 when absent
+
+  void reserveRows(std::size_t rows) { data_.reserve(rows * columns_.size()); }
+  // Start a new row (all NaN) and return a pointer to its first cell.
+  double* appendRow();
+  const double* row(std::size_t i) const { return data_.data() + i * columns_.size(); }
+  double at(std::size_t row, int column) const { return data_[row * columns_.size() + static_cast<std::size_t>(column)]; }
+
+  // CSV with a header line; NaN cells are written as "nan". Throws setik::Error on I/O failure.
+  void writeCsv(const std::string& path) const;
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<double> data_;
+};
+
+}  // namespace setik::sim

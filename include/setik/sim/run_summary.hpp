@@ -1,0 +1,77 @@
+#pragma once
+// RunSummary — the figures of merit of one simulation run (DIR/summary.json of `setik run`).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace setik::sim {
+
+// Median, 99th percentile and maximum of a sample (0 for an empty sample).
+struct Stats {
+  double median = 0.0, p99 = 0.0, max = 0.0;
+  static Stats of(std::vector<double> samples);
+};
+
+struct ControlPointSummary {
+  std::string name;
+  double min_distance_m = 0.0;        // measured: min over control steps of ‖O_i − P_i(q)‖ (inf: never)
+  double min_distance_at_s = 0.0;
+  double min_true_distance_m = 0.0;   // ground truth: min distance to any simulated solid
+  double safety_threshold_m = 0.0;    // of its obstacle task (NaN when there is none)
+};
+
+struct JointSummary {
+  std::string name;
+  double min_rad = 0.0, max_rad = 0.0;
+  double lower_limit_rad = 0.0, upper_limit_rad = 0.0;  // URDF (physical) limits (±inf: none)
+};
+
+struct WallSummary {
+  std::string name;
+  double min_signed_distance_m = 0.0;  // min over the run of nᵀ(p_E − c) (< 0: outside)
+};
+
+struct VisitSummary {
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  std::optional<double> reached_at_s;
+  double final_error_m = 0.0;
+  double started_at_s = 0.0;
+};
+
+struct TaskActivity {
+  std::string name;
+  std::string type;                    // taskTypeName(): "joint_limit", "wall", "obstacle", ...
+  int level = 0;                       // priority level (0 = highest)
+  bool set_based = false;
+  // Thresholds of set-based tasks (±inf / NaN when absent): σ_m, σ_s,l, σ_s,u, σ_M, ε.
+  double physical_lower = 0, safety_lower = 0, safety_upper = 0, physical_upper = 0, epsilon = 0;
+  int steps_active = 0;                // control steps in which the task's rows were solved
+  std::optional<double> first_active_s;
+};
+
+struct RunSummary {
+  std::string scenario;
+  double duration_s = 0.0;
+  double control_rate_hz = 0.0;
+  double perception_rate_hz = 0.0;
+  std::vector<ControlPointSummary> control_points;
+  std::vector<JointSummary> joints;
+  std::vector<WallSummary> walls;
+  std::vector<VisitSummary> waypoints;
+  std::vector<TaskActivity> tasks;
+  Stats solver_time_us;        // Controller::update wall time per control step
+  Stats perception_time_ms;    // self-filter + distances per camera frame
+  Stats render_time_ms;        // simulated camera (ray casting + noise) per frame
+  long safety_violations = 0;  // control steps in which a physical limit was crossed
+  long non_finite_commands = 0;
+  long control_steps = 0;
+  long frames = 0;
+  double wall_time_s = 0.0;    // of the whole run
+  double closest_approach_s = 0.0;  // time of the frame saved as the overlay
+
+  std::string toJson() const;  // pretty-printed JSON (keys as in the issue, plus extras)
+};
+
+}  // namespace setik::sim

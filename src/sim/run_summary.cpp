@@ -1,0 +1,76 @@
+#include "setik/sim/run_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace setik::sim {
+
+Stats Stats::of(std::vector<double> v) {
+  Stats s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  auto q = [&](double f) {
+    const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(f * static_cast<double>(v.size())) - 1));
+    return v[i];
+  };
+  s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  s.p99 = q(0.99);
+  s.max = v.back();
+  return s;
+}
+
+namespace {
+nlohmann::json num(double x) {  // JSON has no inf/NaN: null
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+nlohmann::json stats(const Stats& s) { return {{"median", s.median}, {"p99", s.p99}, {"max", s.max}}; }
+}  // namespace
+
+std::string RunSummary::toJson() const {
+  using nlohmann::json;
+  json j;
+  j["scenario"] = scenario;
+  j["duration_s"] = duration_s;
+  j["control_rate_hz"] = control_rate_hz;
+  j["perception_rate_hz"] = perception_rate_hz;
+  j["control_points"] = json::array();
+  for (const auto& c : control_points)
+    j["control_points"].push_back({{"name", c.name},
+                                   {"min_distance_m", num(c.min_distance_m)},
+                                   {"min_distance_at_s", c.min_distance_at_s},
+                                   {"min_true_distance_m", num(c.min_true_distance_m)},
+                                   {"safety_threshold_m", num(c.safety_threshold_m)}});
+  j["joints"] = json::array();
+  for (const auto& q : joints)
+    j["joints"].push_back({{"name", q.name}, {"min_rad", q.min_rad}, {"max_rad", q.max_rad},
+                           {"lower_limit_rad", num(q.lower_limit_rad)}, {"upper_limit_rad", num(q.upper_limit_rad)}});
+  j["walls"] = json::array();
+  for (const auto& w : walls) j["walls"].push_back({{"name", w.name}, {"min_signed_distance_m", w.min_signed_distance_m}});
+  j["waypoints"] = json::array();
+  for (const auto& v : waypoints)
+    j["waypoints"].push_back({{"target", {v.target.x(), v.target.y(), v.target.z()}},
+                              {"started_at_s", v.started_at_s},
+                              {"reached_at_s", v.reached_at_s ? json(*v.reached_at_s) : json(nullptr)},
+                              {"final_error_m", v.final_error_m}});
+  j["tasks"] = json::array();
+  for (const auto& t : tasks)
+    j["tasks"].push_back({{"name", t.name}, {"type", t.type}, {"level", t.level}, {"set_based", t.set_based},
+                          {"physical_lower", num(t.physical_lower)}, {"safety_lower", num(t.safety_lower)},
+                          {"safety_upper", num(t.safety_upper)}, {"physical_upper", num(t.physical_upper)},
+                          {"epsilon", num(t.epsilon)}, {"steps_active", t.steps_active},
+                          {"first_active_s", t.first_active_s ? json(*t.first_active_s) : json(nullptr)}});
+  j["solver_time_us"] = stats(solver_time_us);
+  j["perception_time_ms"] = stats(perception_time_ms);
+  j["render_time_ms"] = stats(render_time_ms);
+  j["safety_violations"] = safety_violations;
+  j["non_finite_commands"] = non_finite_commands;
+  j["control_steps"] = control_steps;
+  j["frames"] = frames;
+  j["wall_time_s"] = wall_time_s;
+  j["real_time_factor"] = wall_time_s > 0 ? duration_s / wall_time_s : 0.0;
+  j["closest_approach_s"] = closest_approach_s;
+  return j.dump(2);
+}
+
+}  // namespace setik::sim

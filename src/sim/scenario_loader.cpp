@@ -1,0 +1,569 @@
+#include "setik/sim/scenario_loader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "setik/error.hpp"
+#include "setik/perception/camera_info.hpp"
+#include "setik/perception/extrinsics.hpp"
+#include "yaml_reader.hpp"
+
+namespace setik::sim {
+
+using detail::YamlReader;
+namespace fs = std::filesystem;
+
+double Scenario::perceptionRateHz() const {
+  double r = 0.0;
+  for (const auto& c : cameras) r = std::max(r, c.rate_hz);
+  return r;
+}
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct Ctx {
+  std::string file;
+  fs::path base_dir;
+  std::string resolve(const std::string& p) const {
+    fs::path path(p);
+    if (path.is_relative()) path = base_dir / path;
+    return path.lexically_normal().string();
+  }
+};
+
+Eigen::Matrix3d rpyToMatrix(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+// A rigid pose: {position, rpy} (rpy [rad], optional) — used by scene objects.
+Eigen::Isometry3d readPose(YamlReader& r) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = r.vec3("position", Eigen::Vector3d::Zero());
+  if (r.has("rpy")) X.linear() = rpyToMatrix(r.vec3("rpy"));
+  return X;
+}
+
+Eigen::Quaterniond readQuaternion(YamlReader& r, const std::string& key) {
+  const auto q = r.numbers(key, 4);  // x, y, z, w (ROS order)
+  Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);
+  if (std::abs(quat.norm() - 1.0) > 1e-3)
+    r.fail(key, "must be a unit quaternion [x, y, z, w], its norm is " + std::to_string(quat.norm()));
+  return quat.normalized();
+}
+
+// Camera pose X_BC: {eye, target[, up]} or {translation, rotation [x,y,z,w] | rpy}.
+Eigen::Isometry3d readCameraPose(YamlReader r) {
+  if (r.has("eye")) {
+    const Eigen::Vector3d eye = r.vec3("eye");
+    const Eigen::Vector3d target = r.vec3("target");
+    const Eigen::Vector3d up = r.vec3("up", Eigen::Vector3d::UnitZ());
+    if ((target - eye).norm() < 1e-6) r.fail("target", "must differ from eye");
+    r.finish();
+    return lookAt(eye, target, up);
+  }
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = r.vec3("translation");
+  if (r.has("rotation") && r.has("rpy")) r.fail("rpy", "give either rotation or rpy, not both");
+  if (r.has("rotation")) X.linear() = readQuaternion(r, "rotation").toRotationMatrix();
+  else if (r.has("rpy")) X.linear() = rpyToMatrix(r.vec3("rpy"));
+  else r.fail("rotation", "missing (give rotation: [x, y, z, w] or rpy: [r, p, y], or eye/target)");
+  r.finish();
+  return X;
+}
+
+// camera_info: a ROS camera_info YAML or an iai_kinect2 calib_ir.yaml (perception loaders).
+void readCameraInfo(const std::string& path, SimulatedCameraConfig& cam) {
+  const CameraModel m = loadCameraModel(path, cam.width, cam.height);
+  cam.width = m.width();
+  cam.height = m.height();
+  cam.fx = m.fx();
+  cam.fy = m.fy();
+  cam.cx = m.cx();
+  cam.cy = m.cy();
+  cam.distortion = m.distortion();
+  if (std::all_of(cam.distortion.begin(), cam.distortion.end(), [](double d) { return d == 0.0; }))
+    cam.distortion.clear();
+}
+
+SimulatedCameraConfig readCamera(const Ctx& ctx, YamlReader r) {
+  SimulatedCameraConfig cam;
+  cam.name = r.string("name", cam.name);
+  if (r.has("camera_info") && r.has("intrinsics")) r.fail("intrinsics", "give either camera_info or intrinsics, not both");
+  if (r.has("camera_info")) {
+    const std::string info = ctx.resolve(r.string("camera_info"));
+    if (!fs::exists(info)) r.fail("camera_info", "file not found: " + info);
+    readCameraInfo(info, cam);
+  } else if (r.has("intrinsics")) {
+    YamlReader in = r.child("intrinsics");
+    cam.width = in.integer("width", cam.width);
+    cam.height = in.integer("height", cam.height);
+    cam.fx = in.number("fx", cam.fx);
+    cam.fy = in.number("fy", cam.fy);
+    cam.cx = in.number("cx", cam.cx);
+    cam.cy = in.number("cy", cam.cy);
+    if (in.has("distortion")) cam.distortion = in.numbers("distortion");
+    in.finish();
+  }
+  if (r.has("pose") == r.has("extrinsics")) r.fail("pose", "give exactly one of pose: {...} or extrinsics: FILE");
+  if (r.has("pose")) {
+    cam.X_BC = readCameraPose(r.child("pose"));
+  } else {
+    const std::string ext = ctx.resolve(r.string("extrinsics"));
+    if (!fs::exists(ext)) r.fail("extrinsics", "file not found: " + ext);
+    cam.X_BC = loadExtrinsics(ext).X_parent_child;
+  }
+  cam.rate_hz = r.number("rate_hz", cam.rate_hz);
+  if (r.has("noise")) {
+    YamlReader n = r.child("noise");
+    cam.noise.sigma_at_1m_m = n.number("sigma_at_1m_m", cam.noise.sigma_at_1m_m);
+    cam.noise.exponent = n.number("exponent", cam.noise.exponent);
+    cam.noise.quantization_m = n.number("quantization_m", cam.noise.quantization_m);
+    cam.noise.min_range_m = n.number("min_range_m", cam.noise.min_range_m);
+    cam.noise.max_range_m = n.number("max_range_m", cam.noise.max_range_m);
+    cam.noise.edge_jump_invalid_m = n.number("edge_jump_invalid_m", cam.noise.edge_jump_invalid_m);
+    n.finish();
+  }
+  r.finish();
+  cam.validate(ctx.file, r.path());
+  return cam;
+}
+
+SceneObject readObject(YamlReader r) {
+  SceneObject o;
+  o.name = r.string("name", "");
+  const std::string type = r.string("type");
+  if (type == "box") {
+    const Eigen::Vector3d size = r.vec3("size");
+    if ((size.array() <= 0).any()) r.fail("size", "every edge must be > 0");
+    o.shape = Shape::box(size, readPose(r));
+  } else if (type == "sphere") {
+    const double radius = r.number("radius");
+    if (radius <= 0) r.fail("radius", "must be > 0");
+    o.shape = Shape::sphere(radius, readPose(r));
+  } else if (type == "cylinder") {
+    const double radius = r.number("radius"), length = r.number("length");
+    if (radius <= 0) r.fail("radius", "must be > 0");
+    if (length <= 0) r.fail("length", "must be > 0");
+    o.shape = Shape::cylinder(radius, length, readPose(r));
+  } else if (type == "capsule") {
+    const double radius = r.number("radius");
+    if (radius <= 0) r.fail("radius", "must be > 0");
+    if (r.has("from")) {
+      o.shape = capsuleBetween(r.vec3("from"), r.vec3("to"), radius);
+    } else {
+      const double length = r.number("length");
+      if (length < 0) r.fail("length", "must be >= 0");
+      o.shape = Shape::capsule(radius, length, readPose(r));
+    }
+  } else {
+    r.fail("type", "unknown object type '" + type + "' (box, sphere, cylinder, capsule)");
+  }
+  r.finish();
+  return o;
+}
+
+HandTarget readHand(const YAML::Node& n, const std::string& file, const std::string& path) {
+  HandTarget h;
+  if (n.IsScalar() && n.Scalar() == "rest") return h;
+  if (n.IsSequence()) {
+    const auto v = YamlReader::toNumbers(n, file, path, 3);
+    h.rest = false;
+    h.p_B = {v[0], v[1], v[2]};
+    return h;
+  }
+  throw Error(file, path, "expected 'rest' or a point [x, y, z] in the base frame");
+}
+
+Ease readEase(YamlReader& r) {
+  const std::string e = r.string("ease", "smooth");
+  if (e == "smooth") return Ease::Smooth;
+  if (e == "linear") return Ease::Linear;
+  if (e == "step") return Ease::Step;
+  r.fail("ease", "unknown easing '" + e + "' (smooth, linear, step)");
+}
+
+Person readPerson(YamlReader r, std::size_t index) {
+  const std::string name = r.string("name", "person" + std::to_string(index));
+  PersonDimensions dims;
+  if (r.has("height_m")) {
+    const double h = r.number("height_m");
+    if (h < 0.5 || h > 2.5) r.fail("height_m", "must be within [0.5, 2.5] m");
+    dims = dims.scaled(h);
+  }
+  const double ground_z = r.number("ground_z_m", 0.0);
+  PersonScript script;
+  double last_t = -1e300;
+  std::string last_path;
+  const auto items = r.sequence("timeline");
+  if (items.empty()) r.fail("timeline", "needs at least one keyframe");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    YamlReader k(items[i], r.file(), r.itemPath("timeline", i));
+    const double t = k.number("t");
+    if (t < 0) k.fail("t", "must be >= 0");
+    if (t < last_t)
+      k.fail("t", "keyframes must be in time order: " + std::to_string(t) + " s comes after " +
+                      std::to_string(last_t) + " s (" + last_path + ")");
+    last_t = t;
+    last_path = k.path();
+    const Ease e = readEase(k);
+    if (k.has("position") && k.has("walk")) k.fail("walk", "give either position or walk, not both");
+    if (k.has("position")) script.position_B.add(t, k.vec2("position"), e);
+    if (k.has("yaw_deg")) script.yaw_rad.add(t, k.number("yaw_deg") * kDeg, e);
+    if (k.has("lean_deg")) {
+      const double lean = k.number("lean_deg");
+      if (lean < -30 || lean > 60) k.fail("lean_deg", "must be within [-30, 60] degrees");
+      script.lean_rad.add(t, lean * kDeg, e);
+    }
+    if (auto n = k.optionalNode("left_hand")) script.left_hand.add(t, readHand(*n, r.file(), k.keyPath("left_hand")), e);
+    if (auto n = k.optionalNode("right_hand")) script.right_hand.add(t, readHand(*n, r.file(), k.keyPath("right_hand")), e);
+    if (k.has("walk")) {
+      YamlReader w = k.child("walk");
+      const double speed = w.number("speed_mps");
+      if (!(speed > 0)) w.fail("speed_mps", "must be > 0");
+      if (script.position_B.empty()) w.fail("", "a walk needs an earlier keyframe with a position to start from");
+      const auto path = w.sequence("path");
+      if (path.empty()) w.fail("path", "needs at least one point");
+      Eigen::Vector2d from = script.position_B.sample(t);
+      script.position_B.add(t, from, Ease::Step);  // hold until the walk starts
+      double tt = t;
+      for (std::size_t p = 0; p < path.size(); ++p) {
+        const auto xy = YamlReader::toNumbers(path[p], r.file(), w.itemPath("path", p), 2);
+        const Eigen::Vector2d to(xy[0], xy[1]);
+        tt += (to - from).norm() / speed;
+        script.position_B.add(tt, to, Ease::Linear);
+        from = to;
+      }
+      w.finish();
+      last_t = tt;
+      last_path = k.path() + ".walk (ends at " + std::to_string(tt) + " s)";
+    }
+    k.finish();
+  }
+  if (script.position_B.empty()) r.fail("timeline", "no keyframe gives the person a position");
+  r.finish();
+  return Person(name, dims, ground_z, std::move(script));
+}
+
+std::vector<ControlPoint> readControlPoints(const Ctx& ctx, YamlReader& r, const RobotModel& model) {
+  if (!r.has("control_points")) return paperControlPoints(model);
+  YAML::Node n = r.node("control_points");
+  if (n.IsScalar() && n.Scalar() == "paper") return paperControlPoints(model);
+  std::vector<ControlPoint> out;
+  const auto items = r.sequence("control_points");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    YamlReader c(items[i], ctx.file, r.itemPath("control_points", i));
+    ControlPoint cp;
+    cp.name = c.string("name");
+    const std::string link = c.string("link");
+    auto idx = model.findLink(link);
+    if (!idx) c.fail("link", "no link '" + link + "' on the chain " + model.baseLink() + " .. " + model.tipLink());
+    cp.link_index = *idx;
+    cp.p_link = c.vec3("offset", Eigen::Vector3d::Zero());
+    c.finish();
+    out.push_back(cp);
+  }
+  return out;
+}
+
+double gainOf(YamlReader& t) {
+  const double g = t.number("gain", 1.0);
+  if (!(g > 0)) t.fail("gain", "must be > 0");
+  return g;
+}
+
+void readTask(const Ctx& ctx, YamlReader t, const RobotModel& model,
+              const std::vector<ControlPoint>& points, LevelConfig& level) {
+  const std::string type = t.string("type");
+  if (type == "joint_limit" || type == "joint_limits") {
+    const auto joints = t.strings("joints");
+    if (joints.empty()) t.fail("joints", "needs at least one joint name");
+    JointLimitTaskConfig c;
+    c.safety_margin = t.number("safety_margin_rad", c.safety_margin);
+    c.epsilon = t.number("epsilon_rad", c.epsilon);
+    c.gain = gainOf(t);
+    for (const auto& j : joints) {
+      if (!model.findJoint(j)) t.fail("joints", "no joint '" + j + "' on the chain");
+      JointLimitTaskConfig cj = c;
+      cj.joint = j;
+      cj.name = "limit_" + j;
+      level.tasks.emplace_back(cj);
+    }
+  } else if (type == "walls_box") {
+    const Eigen::Vector3d lo = t.vec3("min"), hi = t.vec3("max");
+    if ((hi.array() <= lo.array()).any()) t.fail("max", "must be greater than min in x, y and z");
+    WallTaskConfig c;
+    c.safety_distance = t.number("safety_distance_m", 0.0);
+    c.physical_distance = t.number("physical_distance_m", c.safety_distance - 0.02);
+    c.epsilon = t.number("epsilon_m", c.epsilon);
+    c.gain = gainOf(t);
+    c.link = t.string("link", "");
+    const char* axes = "xyz";
+    for (int a = 0; a < 3; ++a) {
+      WallTaskConfig lower = c, upper = c;
+      lower.name = std::string("wall_") + axes[a] + "_min";
+      lower.normal_B = Eigen::Vector3d::Unit(a);
+      lower.point_B = lo;
+      upper.name = std::string("wall_") + axes[a] + "_max";
+      upper.normal_B = -Eigen::Vector3d::Unit(a);
+      upper.point_B = hi;
+      level.tasks.emplace_back(lower);
+      level.tasks.emplace_back(upper);
+    }
+  } else if (type == "wall") {
+    WallTaskConfig c;
+    c.name = t.string("name");
+    c.point_B = t.vec3("point");
+    c.normal_B = t.vec3("normal");
+    if (c.normal_B.norm() < 1e-9) t.fail("normal", "must be non-zero");
+    c.normal_B.normalize();
+    c.safety_distance = t.number("safety_distance_m", 0.0);
+    c.physical_distance = t.number("physical_distance_m", c.safety_distance - 0.02);
+    c.epsilon = t.number("epsilon_m", c.epsilon);
+    c.gain = gainOf(t);
+    c.link = t.string("link", "");
+    level.tasks.emplace_back(c);
+  } else if (type == "obstacle" || type == "obstacles") {
+    std::vector<std::string> names;
+    if (t.has("control_points")) names = t.strings("control_points");
+    else
+      for (const auto& p : points) names.push_back(p.name);
+    ObstacleTaskConfig c;
+    c.safety_distance = t.number("safety_distance_m", c.safety_distance);
+    c.physical_distance = t.number("physical_distance_m", std::max(0.0, c.safety_distance - 0.15));
+    c.epsilon = t.number("epsilon_m", c.epsilon);
+    c.gain = gainOf(t);
+    for (const auto& n : names) {
+      if (std::none_of(points.begin(), points.end(), [&](const ControlPoint& p) { return p.name == n; }))
+        t.fail("control_points", "no control point '" + n + "'");
+      ObstacleTaskConfig cn = c;
+      cn.control_point = n;
+      cn.name = "obstacle_" + n;
+      level.tasks.emplace_back(cn);
+    }
+  } else if (type == "position") {
+    PositionTaskConfig c;
+    c.name = t.string("name", c.name);
+    c.link = t.string("link", "");
+    c.p_link = t.vec3("offset", Eigen::Vector3d::Zero());
+    c.gain = gainOf(t);
+    level.tasks.emplace_back(c);
+  } else if (type == "orientation") {
+    OrientationTaskConfig c;
+    c.name = t.string("name", c.name);
+    c.link = t.string("link", "");
+    if (t.has("rpy")) c.R_B_desired = Eigen::Quaterniond(rpyToMatrix(t.vec3("rpy")));
+    else if (t.has("rotation")) c.R_B_desired = readQuaternion(t, "rotation");
+    c.gain = gainOf(t);
+    level.tasks.emplace_back(c);
+  } else if (type == "posture") {
+    PostureTaskConfig c;
+    c.name = t.string("name", c.name);
+    if (t.has("q")) {
+      const auto q = t.numbers("q", model.dof());
+      c.q_desired = Eigen::Map<const Eigen::VectorXd>(q.data(), model.dof());
+    }
+    c.gain = gainOf(t);
+    level.tasks.emplace_back(c);
+  } else if (type == "manipulability") {
+    ManipulabilityTaskConfig c;
+    c.name = t.string("name", c.name);
+    c.safety_minimum = t.number("safety_minimum", c.safety_minimum);
+    c.physical_minimum = t.number("physical_minimum", c.physical_minimum);
+    c.epsilon = t.number("epsilon", c.epsilon);
+    c.position_only = t.boolean("position_only", c.position_only);
+    c.gain = gainOf(t);
+    level.tasks.emplace_back(c);
+  } else {
+    t.fail("type", "unknown task type '" + type +
+                       "' (joint_limit, walls_box, wall, obstacle, position, orientation, posture, manipulability)");
+  }
+  t.finish();
+  (void)ctx;
+}
+
+void readController(const Ctx& ctx, YamlReader r, Scenario& s) {
+  const RobotModel& model = *s.model;
+  ControllerConfig& c = s.controller;
+  c.source = ctx.file;
+  if (r.has("solver")) c.solver.activation = parseActivationMode(r.string("solver"), ctx.file, r.keyPath("solver"));
+  if (r.has("composition"))
+    c.solver.composition = parseComposition(r.string("composition"), ctx.file, r.keyPath("composition"));
+  c.solver.damping = r.boolean("damping", c.solver.damping);
+  if (r.has("velocity_limits")) {
+    const auto v = r.numbers("velocity_limits", model.dof());
+    c.velocity_limits = Eigen::Map<const Eigen::VectorXd>(v.data(), model.dof());
+  }
+  c.control_points = readControlPoints(ctx, r, model);
+  const auto levels = r.sequence("hierarchy");
+  if (levels.empty()) r.fail("hierarchy", "needs at least one level");
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    YamlReader lr(levels[l], ctx.file, r.itemPath("hierarchy", l));
+    LevelConfig level;
+    level.name = lr.string("name", "level" + std::to_string(l + 1));
+    const auto tasks = lr.sequence("tasks");
+    if (tasks.empty()) lr.fail("tasks", "a level needs at least one task");
+    for (std::size_t k = 0; k < tasks.size(); ++k)
+      readTask(ctx, YamlReader(tasks[k], ctx.file, lr.itemPath("tasks", k)), model, c.control_points, level);
+    lr.finish();
+    c.levels.push_back(std::move(level));
+  }
+  r.finish();
+  c.validate(model);
+}
+
+void readGoal(YamlReader r, Scenario& s) {
+  GoalSpec& g = s.goal;
+  g.task = r.string("task", g.task);
+  const int kinds = int(r.has("hold")) + int(r.has("position")) + int(r.has("waypoints"));
+  if (kinds != 1) r.fail("", "give exactly one of hold: true, position: [x, y, z], waypoints: {...}");
+  if (r.has("hold")) {
+    if (!r.boolean("hold", true)) r.fail("hold", "only 'hold: true' is meaningful");
+    g.kind = GoalSpec::Kind::Hold;
+  } else if (r.has("position")) {
+    g.kind = GoalSpec::Kind::Fixed;
+    g.p_B_fixed = r.vec3("position");
+  } else {
+    g.kind = GoalSpec::Kind::Waypoints;
+    YamlReader w = r.child("waypoints");
+    const auto pts = w.sequence("points");
+    if (pts.empty()) w.fail("points", "needs at least one waypoint");
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const auto v = YamlReader::toNumbers(pts[i], r.file(), w.itemPath("points", i), 3);
+      g.waypoints_B.emplace_back(v[0], v[1], v[2]);
+    }
+    g.tolerance_m = w.number("tolerance_m", g.tolerance_m);
+    if (!(g.tolerance_m > 0)) w.fail("tolerance_m", "must be > 0");
+    g.dwell_s = w.number("dwell_s", g.dwell_s);
+    if (g.dwell_s < 0) w.fail("dwell_s", "must be >= 0");
+    g.laps = w.integer("laps", g.laps);
+    if (g.laps < 1) w.fail("laps", "must be >= 1");
+    w.finish();
+  }
+  r.finish();
+}
+
+Scenario readScenario(const YAML::Node& doc, const Ctx& ctx) {
+  Scenario s;
+  s.source = ctx.file;
+  YamlReader r(doc, ctx.file, "");
+  s.name = r.string("name", fs::path(ctx.file).stem().string());
+  s.description = r.string("description", "");
+  s.duration_s = r.number("duration_s");
+  if (!(s.duration_s > 0) || s.duration_s > 36000) r.fail("duration_s", "must be in (0, 36000] s");
+  s.control_rate_hz = r.number("control_rate_hz", s.control_rate_hz);
+  if (!(s.control_rate_hz >= 1 && s.control_rate_hz <= 10000)) r.fail("control_rate_hz", "must be within [1, 10000] Hz");
+  {
+    const double seed = r.number("seed", 1.0);
+    if (seed < 0 || seed != std::floor(seed) || seed > 9e15) r.fail("seed", "must be a non-negative integer");
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+
+  YamlReader robot = r.child("robot");
+  s.urdf_path = ctx.resolve(robot.string("urdf"));
+  if (!fs::exists(s.urdf_path)) robot.fail("urdf", "file not found: " + s.urdf_path);
+  s.model = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(
+      s.urdf_path, robot.string("base_link", ""), robot.string("tip_link", "")));
+  {
+    const auto q0 = robot.numbers("q0", s.model->dof());
+    s.q0 = Eigen::Map<const Eigen::VectorXd>(q0.data(), s.model->dof());
+  }
+  s.arm.velocity_lag_s = robot.number("velocity_lag_s", s.arm.velocity_lag_s);
+  s.arm.velocity_limit_scale = robot.number("velocity_limit_scale", s.arm.velocity_limit_scale);
+  s.arm.validate(ctx.file);
+  robot.finish();
+
+  readController(ctx, r.child("controller"), s);
+  if (r.has("goal")) readGoal(r.child("goal"), s);
+
+  if (r.has("perception")) {
+    YamlReader p = r.child("perception");
+    s.perception.rho_m = p.number("rho_m", s.perception.rho_m);
+    if (!(s.perception.rho_m > 0)) p.fail("rho_m", "must be > 0");
+    if (p.has("self_filter")) {
+      YamlReader f = p.child("self_filter");
+      s.perception.filter_scale = f.number("scale", s.perception.filter_scale);
+      if (!(s.perception.filter_scale > 0)) f.fail("scale", "must be > 0");
+      s.perception.filter_padding_m = f.number("padding_m", s.perception.filter_padding_m);
+      if (s.perception.filter_padding_m < 0) f.fail("padding_m", "must be >= 0");
+      s.perception.filter_tolerance_m = f.number("tolerance_m", s.perception.filter_tolerance_m);
+      if (s.perception.filter_tolerance_m < 0) f.fail("tolerance_m", "must be >= 0");
+      f.finish();
+    }
+    p.finish();
+  }
+  if (r.has("cameras")) {
+    const auto cams = r.sequence("cameras");
+    for (std::size_t i = 0; i < cams.size(); ++i)
+      s.cameras.push_back(readCamera(ctx, YamlReader(cams[i], ctx.file, r.itemPath("cameras", i))));
+  }
+  if (r.has("scene")) {
+    YamlReader sc = r.child("scene");
+    if (sc.has("planes")) {
+      const auto planes = sc.sequence("planes");
+      for (std::size_t i = 0; i < planes.size(); ++i) {
+        YamlReader p(planes[i], ctx.file, sc.itemPath("planes", i));
+        ScenePlane pl;
+        pl.name = p.string("name", "plane" + std::to_string(i));
+        const Eigen::Vector3d n = p.vec3("normal");
+        if (n.norm() < 1e-9) p.fail("normal", "must be non-zero");
+        pl.plane_B = Plane::fromPointNormal(p.vec3("point"), n.normalized());
+        p.finish();
+        s.planes.push_back(pl);
+      }
+    }
+    if (sc.has("objects")) {
+      const auto objs = sc.sequence("objects");
+      for (std::size_t i = 0; i < objs.size(); ++i)
+        s.objects.push_back(readObject(YamlReader(objs[i], ctx.file, sc.itemPath("objects", i))));
+    }
+    sc.finish();
+  }
+  if (r.has("people")) {
+    const auto people = r.sequence("people");
+    for (std::size_t i = 0; i < people.size(); ++i)
+      s.people.push_back(readPerson(YamlReader(people[i], ctx.file, r.itemPath("people", i)), i));
+  }
+  r.finish();
+
+  // Cross-checks.
+  bool has_obstacle = false;
+  bool has_goal_task = false;
+  for (const auto& level : s.controller.levels)
+    for (const auto& t : level.tasks) {
+      if (std::holds_alternative<ObstacleTaskConfig>(t)) has_obstacle = true;
+      if (const auto* p = std::get_if<PositionTaskConfig>(&t); p && p->name == s.goal.task) has_goal_task = true;
+    }
+  if (has_obstacle && s.cameras.empty())
+    throw Error(ctx.file, "cameras", "the hierarchy has obstacle tasks but no camera sees the scene");
+  if (r.has("goal") && !has_goal_task)
+    throw Error(ctx.file, "goal.task", "no position task named '" + s.goal.task + "' in the hierarchy");
+  return s;
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) {
+  YAML::Node doc = detail::loadYamlFile(path);
+  Ctx ctx{path, fs::path(path).parent_path()};
+  return readScenario(doc, ctx);
+}
+
+Scenario loadScenarioFromString(const std::string& yaml, const std::string& source,
+                                const std::string& base_dir) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw Error(source, "", "not valid YAML: line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!doc.IsMap()) throw Error(source, "", "is not a YAML mapping of scenario keys");
+  return readScenario(doc, Ctx{source, fs::path(base_dir)});
+}
+
+}  // namespace setik::sim
