@@ -1,7 +1,10 @@
 #include "setik/perception/depth_image.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <vector>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -9,14 +12,63 @@
 
 namespace setik {
 
+namespace {
+
+std::uint32_t crc32(const unsigned char* data, std::size_t n, std::uint32_t crc = 0xffffffffu) {
+  static std::uint32_t table[256] = {0};
+  static bool init = false;
+  if (!init) {
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xedb88320u ^ (c >> 1) : c >> 1;
+      table[i] = c;
+    }
+    init = true;
+  }
+  for (std::size_t i = 0; i < n; ++i) crc = table[(crc ^ data[i]) & 0xff] ^ (crc >> 8);
+  return crc;
+}
+
+std::uint32_t be32(const unsigned char* p) {
+  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
+}
+
+// Structural check of a PNG file before decoding: every chunk complete with a matching CRC,
+// ending with IEND. (libpng would otherwise print its own messages on stderr.)
+void checkPng(const std::string& path, const std::vector<unsigned char>& b) {
+  std::size_t i = 8;
+  bool iend = false;
+  while (i + 12 <= b.size()) {
+    const std::uint32_t len = be32(&b[i]);
+    if (len > b.size() || i + 12 + len > b.size()) break;
+    const std::uint32_t crc = crc32(&b[i + 4], 4 + len) ^ 0xffffffffu;
+    const std::string type(reinterpret_cast<const char*>(&b[i + 4]), 4);
+    if (crc != be32(&b[i + 8 + len]))
+      throw Error(path, "", "corrupt PNG (CRC mismatch in chunk " + type + ")");
+    i += 12 + len;
+    if (type == "IEND") {
+      iend = true;
+      break;
+    }
+  }
+  if (!iend) throw Error(path, "", "cannot decode depth image: truncated PNG (no complete IEND chunk)");
+}
+
+}  // namespace
+
 DepthImage loadDepthPng(const std::string& path, const CameraModel* expected, DepthLoadOptions options) {
+  std::vector<unsigned char> bytes;
   {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(path, "", "cannot open depth image");
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
+  if (bytes.empty()) throw Error(path, "", "cannot decode depth image: empty file");
+  static const unsigned char kSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (bytes.size() >= 8 && std::equal(kSig, kSig + 8, bytes.begin())) checkPng(path, bytes);
   cv::Mat m;
   try {
-    m = cv::imread(path, cv::IMREAD_UNCHANGED);
+    m = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
     throw Error(path, "", "cannot decode depth image (" + e.msg + ")");
   }

@@ -1,0 +1,57 @@
+#pragma once
+// ObstaclePerception — one camera's per-frame pipeline: self-filter the depth frame at the
+// robot's joint positions, then the depth-space minimum distance of every control point.
+// All buffers are sized at construction; process() does not allocate.
+// Several cameras: one ObstaclePerception each, then fuseMinimum() over their results().
+#include <span>
+#include <vector>
+
+#include "setik/control_point.hpp"
+#include "setik/kinematics.hpp"
+#include "setik/perception/depth_distance.hpp"
+#include "setik/perception/self_filter.hpp"
+
+namespace setik {
+
+struct ObstaclePerceptionOptions {
+  SelfFilterOptions filter;
+  DepthDistanceOptions distance;
+};
+
+class ObstaclePerception {
+ public:
+  ObstaclePerception(RobotModelPtr model, const CameraModel& camera, const Eigen::Isometry3d& X_BC,
+                     std::vector<ControlPoint> points, ObstaclePerceptionOptions options = {},
+                     int camera_index = 0);
+
+  // Filter `depth` [m] at joint positions q, then evaluate every control point.
+  std::span<const PointDistance> process(const Eigen::Ref<const Eigen::VectorXd>& q, const DepthImage& depth);
+  // Same with kinematics already updated to the frame's q.
+  std::span<const PointDistance> process(const Kinematics& kinematics, const DepthImage& depth);
+
+  void setCameraPose(const Eigen::Isometry3d& X_BC);
+  const Eigen::Isometry3d& cameraPose() const { return X_BC_; }
+  std::span<const PointDistance> results() const { return results_; }
+  const std::vector<ControlPoint>& controlPoints() const { return points_; }
+  const DepthImage& filtered() const { return filtered_; }
+  const MaskImage& mask() const { return mask_; }
+  const CameraModel& camera() const { return evaluator_.camera(); }
+  const SelfFilter& selfFilter() const { return filter_; }
+  // Wall-clock time of the last process() [ms]: self-filter and distances.
+  double filterMs() const { return filter_ms_; }
+  double distanceMs() const { return distance_ms_; }
+
+ private:
+  Kinematics kin_;
+  Eigen::Isometry3d X_BC_;
+  std::vector<ControlPoint> points_;
+  SelfFilter filter_;
+  DepthDistanceEvaluator evaluator_;
+  int camera_index_;
+  DepthImage filtered_;
+  MaskImage mask_;
+  std::vector<PointDistance> results_;
+  double filter_ms_ = 0, distance_ms_ = 0;
+};
+
+}  // namespace setik
