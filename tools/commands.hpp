@@ -19,7 +19,6 @@ inline int& exitCode() {
 
 void addInspect(CLI::App& app);
 void addDistances(CLI::App& app);
-void addDistances(CLI::App& app);
 void addRun(CLI::App& app);
 
 }  // namespace setik::cli
