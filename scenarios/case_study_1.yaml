@@ -45,7 +45,7 @@ goal:
   waypoints:
     points: [[-0.5, 0.4, 0.7], [0.5, 0.4, 0.7]]
     tolerance_m: 0.005
-    dwell_s: 2.5
+    dwell_s: 3.0
     laps: 3
 
 perception:
@@ -73,11 +73,12 @@ people:
     height_m: 1.75
     ground_z_m: -0.75
     timeline:
-      # Stands facing the arm, outside the activation distance (0.40 m).
-      - {t: 0, position: [-0.25, 1.35], yaw_deg: -90, left_hand: rest, right_hand: rest}
-      - {t: 33, position: [-0.25, 1.35], right_hand: rest}
-      # 33-36 s: steps close and holds a hand out near the arm's path toward p1.
-      - {t: 36, position: [-0.3, 0.95], right_hand: [-0.4, 0.72, 0.7]}
-      - {t: 53, position: [-0.3, 0.95], right_hand: [-0.4, 0.72, 0.7]}
-      # 53-56 s: steps back; the arm resumes.
-      - {t: 56, position: [-0.25, 1.5], right_hand: rest}
+      # Stands facing the arm, outside the activation distance (0.40 m) of every control point.
+      - {t: 0, position: [-0.45, 1.45], yaw_deg: -90, left_hand: rest, right_hand: rest}
+      - {t: 33, position: [-0.45, 1.45], right_hand: rest}
+      # 33-35 s (the arm dwells at p2): steps close and holds the right hand out where the
+      # arm's hand has to pass on its way back to p1.
+      - {t: 35, position: [-0.45, 1.05], right_hand: [-0.45, 0.62, 0.6]}
+      - {t: 53, position: [-0.45, 1.05], right_hand: [-0.45, 0.62, 0.6]}
+      # 53-55.5 s: steps back; the arm resumes and reaches p1, then p2.
+      - {t: 55.5, position: [-0.45, 1.6], right_hand: rest}
