@@ -321,6 +321,13 @@ bool Controller::solveWith(ControlOutput& out) {
 }
 
 bool Controller::violates(int i, const Eigen::VectorXd& qdot) const {
+  if (config_.solver.insert_beyond_safety) {  // beyond σ_s: must be inserted (see SolverConfig)
+    const TaskSlot& slot = tasks_[static_cast<std::size_t>(i)];
+    const double sigma = value_[slot.row];
+    const Thresholds& th = slot.task->thresholds();
+    if (side_[static_cast<std::size_t>(i)] == ZoneSide::Upper ? sigma > th.safety_upper : sigma < th.safety_lower)
+      return true;
+  }
   const double v = J_.row(tasks_[static_cast<std::size_t>(i)].row).dot(qdot);
   const double tol = config_.solver.validity_tolerance;
   return side_[static_cast<std::size_t>(i)] == ZoneSide::Upper ? v > tol : v < -tol;

@@ -7,6 +7,7 @@
 #include "setik/error.hpp"
 #include "setik/perception/camera_info.hpp"
 #include "setik/perception/extrinsics.hpp"
+#include "safety_yaml.hpp"
 #include "yaml_reader.hpp"
 
 namespace setik::sim {
@@ -395,6 +396,7 @@ void readController(const Ctx& ctx, YamlReader r, Scenario& s) {
   if (r.has("composition"))
     c.solver.composition = parseComposition(r.string("composition"), ctx.file, r.keyPath("composition"));
   c.solver.damping = r.boolean("damping", c.solver.damping);
+  c.solver.insert_beyond_safety = r.boolean("insert_beyond_safety", c.solver.insert_beyond_safety);
   if (r.has("velocity_limits")) {
     const auto v = r.numbers("velocity_limits", model.dof());
     c.velocity_limits = Eigen::Map<const Eigen::VectorXd>(v.data(), model.dof());
@@ -529,7 +531,10 @@ Scenario readScenario(const YAML::Node& doc, const Ctx& ctx) {
     for (std::size_t i = 0; i < people.size(); ++i)
       s.people.push_back(readPerson(YamlReader(people[i], ctx.file, r.itemPath("people", i)), i));
   }
+  if (r.has("safety")) s.safety = detail::readSafetySpec(r.child("safety"));  // issue 5
+  if (r.has("faults")) s.faults = detail::readFaultSpec(r.child("faults"));   // issue 5
   r.finish();
+  s.faults.validate(ctx.file, static_cast<int>(s.cameras.size()), s.model->dof());
 
   // Cross-checks.
   bool has_obstacle = false;

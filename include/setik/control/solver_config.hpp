@@ -43,6 +43,13 @@ struct SolverConfig {
   // Validity rule tolerance: a non-inserted zone task needs J_A q̇ ≤ tol (upper side) or
   // ≥ −tol (lower side) [units of σ per s]. "= 0 is allowed" (DESIGN.md §2).
   double validity_tolerance = 1e-12;
+  // (Added by the simulation helper.) A zone task whose value is beyond its SAFETY threshold
+  // (σ < σ_s,l or σ > σ_s,u) must be inserted, whatever J_A q̇ is. The validity rule alone
+  // only forbids the command from making such a task worse; against an obstacle that moves
+  // toward a standing arm (J_A q̇ = 0) it would never react. With this on, the task is
+  // inserted as soon as the distance reaches the threshold and drives it back to σ_s, as the
+  // paper's case study 2 describes. Inserting a task never breaks validity.
+  bool insert_beyond_safety = false;
   void validate(const std::string& source, const std::string& field) const;
 };
 
