@@ -19,6 +19,7 @@ inline int& exitCode() {
 
 void addInspect(CLI::App& app);
 void addDistances(CLI::App& app);
+void addCalibrate(CLI::App& app);
 void addRun(CLI::App& app);
 
 }  // namespace setik::cli

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "setik 0.1.0");
   setik::cli::addInspect(app);
   setik::cli::addDistances(app);
+  setik::cli::addCalibrate(app);
   setik::cli::addRun(app);
   try {
     app.parse(argc, argv);
