@@ -43,7 +43,7 @@ controller:
           safety_distance_m: 0.35
           epsilon_m: 0.05
           physical_distance_m: 0.20
-          gain: 4.0
+          gain: 6.0
     - name: end_effector
       tasks:
         - type: position
@@ -60,7 +60,8 @@ perception:
 
 cameras:
   - name: kinect2
-    pose: {eye: [2.1, 0.1, 1.1], target: [0.0, 0.05, 0.5]}
+    # From the -y side, about 2 m away, looking across the person's approach along +x.
+    pose: {eye: [-0.1, -2.1, 1.1], target: [-0.1, 0.0, 0.5]}
     rate_hz: 30
     noise: {sigma_at_1m_m: 0.0015, exponent: 2.0, quantization_m: 0.001, min_range_m: 0.5, max_range_m: 4.5}
 
@@ -75,23 +76,21 @@ people:
     height_m: 1.75
     ground_z_m: -0.75
     timeline:
-      - {t: 0, position: [0.2, 1.6], yaw_deg: -90, left_hand: rest, right_hand: rest}
-      - {t: 3, position: [0.2, 1.6], left_hand: rest, right_hand: rest}
-      - {t: 6, position: [0.2, 0.95]}
-      # Reach for the arm's hand (joint 7 origin near [0.11, -0.17, 0.51]) and push it toward y = -0.5.
-      - {t: 8, left_hand: rest}
-      - {t: 14, left_hand: [0.2, 0.12, 0.52]}
-      - {t: 20, left_hand: [0.2, 0.0, 0.52]}
-      - {t: 23, left_hand: rest}
-      # Reach for the wrist (joint 6) and push it toward x = +0.5.
-      - {t: 24, right_hand: rest}
-      - {t: 30, right_hand: [-0.1, 0.2, 0.55]}
-      - {t: 35, right_hand: [-0.05, 0.1, 0.55]}
-      - {t: 38, right_hand: rest}
-      # Reach for the elbow (joint 4 origin near [0.0, 0.12, 0.67]).
-      - {t: 39, left_hand: rest}
-      - {t: 44, left_hand: [0.05, 0.45, 0.8]}
-      - {t: 48, left_hand: rest}
-      # Step back: the arm returns to its initial position.
-      - {t: 49, position: [0.2, 0.95]}
-      - {t: 52, position: [0.2, 1.6]}
+      # Walks up from -x, facing +x (toward the arm); the left hand is on the arm's side.
+      - {t: 0, position: [-1.6, -0.12], yaw_deg: 0, lean_deg: 0, left_hand: rest, right_hand: rest}
+      - {t: 2, walk: {path: [[-0.62, -0.12]], speed_mps: 0.4}}
+      # 6-10 s: reaches toward the arm's hand and wrist (origins of joints 7 and 6, near
+      # [0.11, -0.17, 0.51] and [0.01, -0.15, 0.51]) from -x ...
+      - {t: 6, left_hand: rest, lean_deg: 0}
+      - {t: 10, left_hand: [-0.32, -0.2, 0.5], lean_deg: 20}
+      # ... 10-24 s: and pushes them slowly (2.9 cm/s) toward the wall x = +0.5.
+      - {t: 24, left_hand: [0.08, -0.22, 0.5], ease: linear}
+      - {t: 27, left_hand: rest, lean_deg: 5}
+      # 28-40 s: reaches for the elbow (origin of joint 4, near [0.0, 0.12, 0.67]) and pushes.
+      - {t: 28, left_hand: rest}
+      - {t: 32, left_hand: [-0.4, 0.12, 0.72], lean_deg: 15}
+      - {t: 40, left_hand: [-0.2, 0.12, 0.72], ease: linear}
+      - {t: 43, left_hand: rest, lean_deg: 0}
+      # Steps back: the arm returns to its initial position.
+      - {t: 44, position: [-0.62, -0.12]}
+      - {t: 48, position: [-1.6, -0.12]}
