@@ -1,0 +1,132 @@
+// Perception per frame on a 512×424 Kinect v2 frame: self-filter + depth-space distances of the
+// paper's three control points, with a person-sized obstacle near the arm, single-threaded.
+// Baseline: the same self-filter followed by the brute-force point cloud (every valid pixel
+// back-projected, then every point tested against every control point with the same
+// occlusion rule and region), as a PCL-style implementation would do.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "../tests/support/perception_scene.hpp"
+#include "setik/control_point.hpp"
+#include "setik/perception/obstacle_perception.hpp"
+
+using namespace setik;
+using namespace setik::test_support;
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+
+namespace {
+
+struct Scene {
+  RobotModelPtr model;
+  CameraModel camera{512, 424, 366.38346288148574, 367.14380707081017, 255.64531890330468, 203.98020160452000,
+                     {0.10952761399998089, -0.31461678804886056, 0.0, 0.0, 0.1}};
+  Isometry3d X_BC;
+  Eigen::VectorXd q{7};
+  DepthImage depth;
+  std::vector<ControlPoint> points;
+
+  Scene() {
+    model = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(SETIK_SOURCE_DIR "/robots/j2s7s300.urdf"));
+    q << 4.71, 2.84, 0, 0.75, 4.62, 4.48, 4.88;
+    Kinematics kin(model);
+    kin.update(q);
+    points = paperControlPoints(*model);
+    const Vector3d hand = kin.X_B_tip().translation();
+    const Vector3d eye(1.5, 1.0, 1.0);
+    X_BC = lookAt(eye, Vector3d(0, 0, 0.45));
+    const Vector3d view = (hand - eye).normalized(), side = view.cross(Vector3d::UnitZ()).normalized();
+    // Person: torso capsule (r 0.18 m, 0.8 m + caps) and head, standing beside the hand.
+    const Vector3d torso = hand + 0.45 * side + Vector3d(0, 0, -0.15);
+    std::vector<Shape> person{Shape::capsule(0.18, 0.8, translation(torso)),
+                              Shape::sphere(0.11, translation(torso + Vector3d(0, 0, 0.72)))};
+    DepthRenderer r(camera);
+    const Isometry3d X_CB = X_BC.inverse();
+    r.begin();
+    drawRobot(r, kin, X_CB, true);
+    for (std::size_t i = 0; i < person.size(); ++i) r.draw(person[i], X_CB * person[i].X_parent_shape, static_cast<int>(i));
+    r.drawPlane(Plane::fromPointNormal({0, 0, -0.01}, {0, 0, 1}).transformed(X_CB), 10);
+    r.drawPlane(Plane::fromPointNormal({-1.5, 0, 0}, {1, 0, 0}).transformed(X_CB), 11);
+    r.finish();
+    depth = r.depth();
+  }
+};
+
+const Scene& scene() {
+  static const Scene s;
+  return s;
+}
+
+void BM_SelfFilterAndDistances(benchmark::State& state) {
+  const Scene& s = scene();
+  ObstaclePerception p(s.model, s.camera, s.X_BC, s.points);
+  for (auto _ : state) {
+    auto r = p.process(s.q, s.depth);
+    benchmark::DoNotOptimize(r.data());
+  }
+  const auto r = p.process(s.q, s.depth);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    state.counters["d" + std::to_string(i + 1) + "_m"] = r[i].found ? r[i].distance_m : -1;
+    state.counters["window" + std::to_string(i + 1) + "_px"] = r[i].pixels_in_window;
+  }
+}
+BENCHMARK(BM_SelfFilterAndDistances)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+void BM_SelfFilterOnly(benchmark::State& state) {
+  const Scene& s = scene();
+  SelfFilter f(s.model, s.camera, s.X_BC);
+  Kinematics kin(s.model);
+  DepthImage out(s.camera.width(), s.camera.height());
+  MaskImage mask(s.camera.width(), s.camera.height());
+  for (auto _ : state) {
+    kin.update(s.q);
+    f.filter(kin, s.depth, out, &mask);
+    benchmark::DoNotOptimize(out.data.data());
+  }
+  state.counters["removed_px"] = f.removedCount();
+}
+BENCHMARK(BM_SelfFilterOnly)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+void BM_DepthSpaceDistancesOnly(benchmark::State& state) {
+  const Scene& s = scene();
+  ObstaclePerception p(s.model, s.camera, s.X_BC, s.points);
+  p.process(s.q, s.depth);
+  const DepthImage filtered = p.filtered();
+  DepthDistanceEvaluator eval(s.camera);
+  Kinematics kin(s.model);
+  kin.update(s.q);
+  std::vector<PointDistance> out(s.points.size());
+  for (auto _ : state) {
+    eval.evaluate(filtered, s.X_BC, kin, s.points, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_DepthSpaceDistancesOnly)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+void BM_BruteForcePointCloudBaseline(benchmark::State& state) {
+  const Scene& s = scene();
+  SelfFilter f(s.model, s.camera, s.X_BC);
+  Kinematics kin(s.model);
+  DepthImage out(s.camera.width(), s.camera.height());
+  BruteForceDistance brute(s.camera, 0.5);
+  brute.setFrame(s.depth);  // sizes the cloud once
+  const Isometry3d X_CB = s.X_BC.inverse();
+  double d = 0;
+  for (auto _ : state) {
+    kin.update(s.q);
+    f.filter(kin, s.depth, out);
+    brute.setFrame(out);
+    for (const ControlPoint& cp : s.points) {
+      const auto r = brute.query(X_CB * (kin.X_B_link(cp.link_index) * cp.p_link));
+      d += r.distance_m;
+    }
+    benchmark::DoNotOptimize(d);
+  }
+  state.counters["cloud_points"] = static_cast<double>(brute.cloudSize());
+}
+BENCHMARK(BM_BruteForcePointCloudBaseline)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+}  // namespace
+
+BENCHMARK_MAIN();
