@@ -276,7 +276,13 @@ Status Controller::finish(ControlOutput& out, bool remember) {
       d.velocity = in_zone_[i] ? J_.row(s.row).dot(out.qdot) : 0.0;
     } else {
       const int m = s.task->dim();
-      d.velocity = m == 1 ? J_.row(s.row).dot(out.qdot) : (J_.middleRows(s.row, m) * out.qdot).norm();
+      if (m == 1) {
+        d.velocity = J_.row(s.row).dot(out.qdot);
+      } else {
+        double sq = 0.0;  // ‖J q̇‖ without a temporary
+        for (int r = 0; r < m; ++r) sq += std::pow(J_.row(s.row + r).dot(out.qdot), 2);
+        d.velocity = std::sqrt(sq);
+      }
     }
   }
   for (std::size_t l = 0; l < out.levels.size(); ++l) out.levels[l] = level_best_[l];

@@ -1,6 +1,8 @@
 #include "setik/control/damping.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace setik {
 
@@ -10,72 +12,76 @@ double baerlocherDamping(double s_min, double sigma_star) {
   return 0.5 * sigma_star;
 }
 
-namespace {
-// Singular values come from the eigenvalues of J Jᵀ, accurate to about sqrt(eps)·s_max: the DLS
-// rank cutoff is never tighter than that.
-constexpr double kMinCutoff = 1e-7;
-}  // namespace
-
 DampedInverse::DampedInverse(int dof, int max_rows, double rank_tolerance)
-    : dof_(dof), max_rows_(max_rows), tol_(std::max(rank_tolerance, kMinCutoff)) {
-  eig_.reserve(static_cast<std::size_t>(max_rows));
-  JJt_.reserve(static_cast<std::size_t>(max_rows));
-  for (int m = 1; m <= max_rows; ++m) {
-    eig_.emplace_back(m);
-    JJt_.push_back(Eigen::MatrixXd::Identity(m, m));
-    eig_.back().compute(JJt_.back());  // touch every buffer once
-  }
-  y_ = Eigen::VectorXd::Zero(std::max(max_rows, 1));
-  z_ = Eigen::VectorXd::Zero(std::max(max_rows, 1));
+    : dof_(dof), max_rows_(std::max(max_rows, 1)), tol_(rank_tolerance) {
+  A_ = Eigen::MatrixXd::Zero(dof_, max_rows_);
+  V_ = Eigen::MatrixXd::Zero(max_rows_, max_rows_);
+  sv_ = Eigen::VectorXd::Zero(max_rows_);
+  y_ = Eigen::VectorXd::Zero(max_rows_);
 }
 
 double DampedInverse::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
                             const Eigen::Ref<const Eigen::VectorXd>& r, double qdot_max_norm,
                             bool damping, Eigen::Ref<Eigen::VectorXd> qdot) {
   const int m = static_cast<int>(J.rows());
+  m_ = m;
   sigma_star_ = qdot_max_norm > 0.0 ? r.norm() / qdot_max_norm : 0.0;
-  if (m == 0) {
-    qdot.setZero();
-    lambda_ = s_min_ = 0.0;
-    rank_ = 0;
-    return 0.0;
-  }
-  if (m == 1) {
-    const double s = J.row(0).norm();
-    s_min_ = s;
-    lambda_ = damping ? baerlocherDamping(s, sigma_star_) : 0.0;
-    rank_ = s > 1e-14 ? 1 : 0;
-    const double den = s * s + lambda_ * lambda_;
-    if (rank_ == 0 || den <= 0.0) {
-      qdot.setZero();
-    } else {
-      qdot = J.row(0).transpose() * (r[0] / den);
-    }
-    return lambda_;
-  }
-  Eigen::MatrixXd& A = JJt_[static_cast<std::size_t>(m - 1)];
-  auto& eig = eig_[static_cast<std::size_t>(m - 1)];
-  A.noalias() = J * J.transpose();
-  eig.compute(A);
-  const auto& ev = eig.eigenvalues();  // ascending
-  const auto& U = eig.eigenvectors();
-  const double s_max = std::sqrt(std::max(ev[m - 1], 0.0));
-  s_min_ = std::sqrt(std::max(ev[0], 0.0));
-  const double cutoff = tol_ * s_max;
+  qdot.setZero();
+  lambda_ = s_min_ = 0.0;
   rank_ = 0;
-  for (int i = 0; i < m; ++i)
-    if (std::sqrt(std::max(ev[i], 0.0)) > cutoff && s_max > 1e-14) ++rank_;
-  if (rank_ < m) s_min_ = 0.0;  // rank-deficient (includes m > n): the smallest s is zero
-  lambda_ = damping ? baerlocherDamping(s_min_, sigma_star_) : 0.0;
-  auto y = y_.head(m);
-  auto z = z_.head(m);
-  y.noalias() = U.transpose() * r;
-  for (int i = 0; i < m; ++i) {
-    const double s = std::sqrt(std::max(ev[i], 0.0));
-    z[i] = (s > cutoff && s_max > 1e-14) ? y[i] / (s * s + lambda_ * lambda_) : 0.0;
+  if (m == 0) return 0.0;
+  // One-sided Jacobi: A = Jᵀ; rotate column pairs until orthogonal; V accumulates the rotations.
+  auto A = A_.leftCols(m);
+  auto V = V_.topLeftCorner(m, m);
+  A = J.transpose();
+  V.setIdentity();
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  for (int sweep = 0; sweep < 60; ++sweep) {
+    bool rotated = false;
+    for (int p = 0; p < m - 1; ++p)
+      for (int q = p + 1; q < m; ++q) {
+        const double alpha = A.col(p).squaredNorm();
+        const double beta = A.col(q).squaredNorm();
+        const double gamma = A.col(p).dot(A.col(q));
+        if (gamma == 0.0 || std::abs(gamma) <= eps * std::sqrt(alpha * beta)) continue;
+        rotated = true;
+        const double zeta = (beta - alpha) / (2.0 * gamma);
+        const double t = std::copysign(1.0, zeta) / (std::abs(zeta) + std::sqrt(1.0 + zeta * zeta));
+        const double c = 1.0 / std::sqrt(1.0 + t * t);
+        const double s = c * t;
+        for (int i = 0; i < dof_; ++i) {
+          const double ap = A(i, p), aq = A(i, q);
+          A(i, p) = c * ap - s * aq;
+          A(i, q) = s * ap + c * aq;
+        }
+        for (int i = 0; i < m; ++i) {
+          const double vp = V(i, p), vq = V(i, q);
+          V(i, p) = c * vp - s * vq;
+          V(i, q) = s * vp + c * vq;
+        }
+      }
+    if (!rotated) break;
   }
-  y.noalias() = U * z;
-  qdot.noalias() = J.transpose() * y;
+  double s_max = 0.0, s_min = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < m; ++i) {
+    sv_[i] = A.col(i).norm();
+    s_max = std::max(s_max, sv_[i]);
+    s_min = std::min(s_min, sv_[i]);
+  }
+  const double cutoff = std::max(tol_ * s_max, 1e-300);
+  for (int i = 0; i < m; ++i)
+    if (sv_[i] > cutoff) ++rank_;
+  // m > n or dependent rows: the smallest singular value is zero.
+  s_min_ = (rank_ < m || m > dof_) ? 0.0 : s_min;
+  lambda_ = damping ? baerlocherDamping(s_min_, sigma_star_) : 0.0;
+  // q̇ = Σ_i σ_i/(σ_i² + λ²) u_i v_iᵀ r = Σ_i a_i (v_iᵀ r)/(σ_i² + λ²), a_i = σ_i u_i.
+  auto y = y_.head(m);
+  y.noalias() = V.transpose() * r;
+  for (int i = 0; i < m; ++i) {
+    const double s = sv_[i];
+    y[i] = s > cutoff ? y[i] / (s * s + lambda_ * lambda_) : 0.0;
+  }
+  qdot.noalias() = A * y;
   return lambda_;
 }
 

@@ -60,7 +60,8 @@ void FieldOfViewTask::computeJacobian(const TaskContext& ctx, Eigen::Ref<Eigen::
   ctx.kin.pointJacobian(link_, p_B_, J6_);
   const Eigen::Vector3d axd = a_B_.cross(d_B_);
   const Eigen::Vector3d a_perp = a_B_ - d_B_ * d_B_.dot(a_B_);  // (I − d dᵀ) a
-  J.row(0) = -(axd.transpose() * J6_.bottomRows<3>() - a_perp.transpose() * J6_.topRows<3>() / r_) / s;
+  J.row(0).noalias() = (-axd / s).transpose() * J6_.bottomRows<3>();
+  J.row(0).noalias() += (a_perp / (r_ * s)).transpose() * J6_.topRows<3>();
 }
 
 }  // namespace setik

@@ -76,7 +76,7 @@ void ObstacleTask::computeJacobian(const TaskContext& ctx, Eigen::Ref<Eigen::Mat
     return;
   }
   ctx.kin.positionJacobian(cp_.link_index, p_B_, Jp_);
-  J.row(0) = -(d_B_ / dist).transpose() * Jp_;
+  J.row(0).noalias() = (-d_B_ / dist).transpose() * Jp_;
 }
 
 }  // namespace setik

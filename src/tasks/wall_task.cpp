@@ -35,7 +35,7 @@ void WallTask::computeValue(const TaskContext& ctx, Eigen::Ref<Eigen::VectorXd> 
 
 void WallTask::computeJacobian(const TaskContext& ctx, Eigen::Ref<Eigen::MatrixXd> J) {
   ctx.kin.positionJacobian(link_, p_B_, Jp_);
-  J.row(0) = n_B_.transpose() * Jp_;
+  J.row(0).noalias() = n_B_.transpose() * Jp_;
 }
 
 }  // namespace setik

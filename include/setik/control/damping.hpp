@@ -7,11 +7,10 @@
 //   λ = 0 if s_min ≥ σ*;  sqrt(s_min (σ* − s_min)) if σ*/2 ≤ s_min < σ*;  σ*/2 if s_min < σ*/2;
 //   J^#_DLS r = Σ_i s_i/(s_i² + λ²) v_i u_iᵀ r, components with s_i² + λ² ≤ (tol·s_max)² dropped
 //   (rank cutoff: finite when J is singular and σ* is tiny).
-// Computed from the eigen-decomposition of J Jᵀ (m×m), preallocated for every row count
-// 1..max_rows: solve() does not allocate.
+// The SVD is a one-sided (Hestenes) Jacobi SVD of Jᵀ on preallocated buffers — accurate
+// singular values (Jᵀ itself, not J Jᵀ, is orthogonalised) and no allocation in solve()
+// (Eigen's decompositions allocate workspace on every compute()).
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#include <vector>
 
 namespace setik {
 
@@ -21,6 +20,9 @@ double baerlocherDamping(double s_min, double sigma_star);
 class DampedInverse {
  public:
   DampedInverse(int dof, int max_rows, double rank_tolerance = 1e-9);
+
+  // Singular values of the last J (size m, unsorted) and the largest one.
+  Eigen::VectorBlock<const Eigen::VectorXd> singularValues() const { return sv_.head(m_); }
 
   // q̇ = J^#_DLS r for J (m×n, m ≤ max_rows), r (m). damping=false: λ = 0 (rank cutoff only).
   // Returns λ.
@@ -36,10 +38,10 @@ class DampedInverse {
   int dof_, max_rows_;
   double tol_;
   double lambda_ = 0, s_min_ = 0, sigma_star_ = 0;
-  int rank_ = 0;
-  std::vector<Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>> eig_;  // index m-1
-  std::vector<Eigen::MatrixXd> JJt_;                                 // index m-1
-  Eigen::VectorXd y_, z_;
+  int rank_ = 0, m_ = 0;
+  Eigen::MatrixXd A_;   // n×max_rows: Jᵀ, orthogonalised in place (columns = σ_i u_i)
+  Eigen::MatrixXd V_;   // max_rows×max_rows: left singular vectors of J
+  Eigen::VectorXd sv_, y_;
 };
 
 }  // namespace setik
