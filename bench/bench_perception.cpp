@@ -9,7 +9,10 @@
 
 #include "../tests/support/perception_scene.hpp"
 #include "setik/control_point.hpp"
+#include "setik/perception/distance_overlay.hpp"
 #include "setik/perception/obstacle_perception.hpp"
+
+#include <cstdlib>
 
 using namespace setik;
 using namespace setik::test_support;
@@ -38,7 +41,7 @@ struct Scene {
     X_BC = lookAt(eye, Vector3d(0, 0, 0.45));
     const Vector3d view = (hand - eye).normalized(), side = view.cross(Vector3d::UnitZ()).normalized();
     // Person: torso capsule (r 0.18 m, 0.8 m + caps) and head, standing beside the hand.
-    const Vector3d torso = hand + 0.45 * side + Vector3d(0, 0, -0.15);
+    const Vector3d torso = hand - 0.33 * side + 0.2 * view + Vector3d(0, 0, -0.15);
     std::vector<Shape> person{Shape::capsule(0.18, 0.8, translation(torso)),
                               Shape::sphere(0.11, translation(torso + Vector3d(0, 0, 0.72)))};
     DepthRenderer r(camera);
@@ -50,6 +53,14 @@ struct Scene {
     r.drawPlane(Plane::fromPointNormal({-1.5, 0, 0}, {1, 0, 0}).transformed(X_CB), 11);
     r.finish();
     depth = r.depth();
+    // SETIK_BENCH_OVERLAY=out.png: picture of the benchmark frame (filtered, with the points).
+    if (const char* path = std::getenv("SETIK_BENCH_OVERLAY")) {
+      ObstaclePerception p(model, camera, X_BC, points);
+      const auto res = p.process(q, depth);
+      std::vector<std::string> names;
+      for (const auto& cp : points) names.push_back(cp.name);
+      writeDistanceOverlay(path, camera, p.filtered(), names, res);
+    }
   }
 };
 
