@@ -8,9 +8,6 @@
 namespace setik::sim {
 
 namespace {
-constexpr std::size_t kTableBits = 20;
-constexpr std::size_t kTableSize = std::size_t{1} << kTableBits;
-
 std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
   x += 0x9e3779b97f4a7c15ULL;
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -31,28 +28,28 @@ void DepthNoiseConfig::validate(const std::string& source, const std::string& fi
 
 DepthNoiseModel::DepthNoiseModel(DepthNoiseConfig config) : config_(config) {
   config_.validate("DepthNoiseModel", "noise");
-  if (config_.sigma_at_1m_m > 0.0) {
-    // A fixed table of N(0,1) samples; each frame draws indices into it from its own engine.
-    normals_.resize(kTableSize);
-    std::mt19937_64 table_engine(0x5e71cULL);
-    std::normal_distribution<float> n01(0.0f, 1.0f);
-    for (float& x : normals_) x = n01(table_engine);
-  }
 }
 
 void DepthNoiseModel::apply(DepthImage& depth, std::uint64_t seed, std::uint64_t stream,
                             std::uint64_t frame) {
+  // Per-frame engine (std::mt19937_64 seeded from the run's seed, the camera and the frame);
+  // it seeds a fast per-pixel splitmix64 stream. Each pixel's noise is the Irwin-Hall sum of
+  // four 16-bit uniforms, scaled to unit variance: Gaussian to within 1% in the body of the
+  // distribution, truncated at ±3.46 σ.
   std::mt19937_64 engine(mix(seed ^ mix(stream * 0x100000001b3ULL + frame)));
+  std::uint64_t state = engine();
   const auto zmin = static_cast<float>(config_.min_range_m);
   const auto zmax = static_cast<float>(config_.max_range_m);
   const bool noisy = config_.sigma_at_1m_m > 0.0;
   const auto s1 = static_cast<float>(config_.sigma_at_1m_m);
   const bool quadratic = config_.exponent == 2.0;
+  const auto ex = static_cast<float>(config_.exponent);
   const auto q = static_cast<float>(config_.quantization_m);
+  const float inv_q = q > 0.0f ? 1.0f / q : 0.0f;
+  // sum of 4 U(0,1) has mean 2 and variance 1/3.
+  constexpr float kScale = 1.7320508f / 65536.0f;
   float* d = depth.data.data();
   const std::size_t n = depth.data.size();
-  std::uint64_t bits = 0;
-  int left = 0;
   for (std::size_t i = 0; i < n; ++i) {
     float z = d[i];
     // Out of the sensor's range: no return at all (checked before the noise, which grows
@@ -62,17 +59,17 @@ void DepthNoiseModel::apply(DepthImage& depth, std::uint64_t seed, std::uint64_t
       continue;
     }
     if (noisy) {
-      if (left == 0) {  // one 64-bit draw gives three 20-bit table indices
-        bits = engine();
-        left = 3;
-      }
-      const float g = normals_[bits & (kTableSize - 1)];
-      bits >>= kTableBits;
-      --left;
-      const float sigma = quadratic ? s1 * z * z : s1 * std::pow(z, static_cast<float>(config_.exponent));
+      state += 0x9e3779b97f4a7c15ULL;
+      std::uint64_t r = state;
+      r = (r ^ (r >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      r = (r ^ (r >> 27)) * 0x94d049bb133111ebULL;
+      r ^= r >> 31;
+      const auto sum = static_cast<float>((r & 0xffff) + ((r >> 16) & 0xffff) + ((r >> 32) & 0xffff) + (r >> 48));
+      const float g = (sum - 2.0f * 65535.0f) * kScale;
+      const float sigma = quadratic ? s1 * z * z : s1 * std::pow(z, ex);
       z += sigma * g;
     }
-    if (q > 0.0f) z = std::round(z / q) * q;
+    if (q > 0.0f) z = static_cast<float>(static_cast<std::int64_t>(z * inv_q + 0.5f)) * q;
     d[i] = (z < zmin || z > zmax) ? 0.0f : z;
   }
   if (config_.edge_jump_invalid_m > 0.0) {

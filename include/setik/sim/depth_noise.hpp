@@ -3,7 +3,9 @@
 // Gaussian noise whose standard deviation grows with distance, σ(z) = σ_1m · z^exponent
 // (1.5 mm at 1 m, quadratic, by default), millimetre quantization, and invalid pixels (0)
 // outside the sensor's range. Deterministic: frame k of a run with seed s always gets the
-// same noise (std::mt19937_64 seeded from s, the camera index and k).
+// same noise (std::mt19937_64 seeded from s, the camera index and k, feeding a per-pixel
+// splitmix64 stream; the per-pixel noise is an Irwin-Hall approximation of a Gaussian,
+// truncated at ±3.46 σ).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -36,7 +38,6 @@ class DepthNoiseModel {
 
  private:
   DepthNoiseConfig config_;
-  std::vector<float> normals_;  // table of standard normal samples (fixed, from a fixed seed)
   DepthImage scratch_;
 };
 
