@@ -94,7 +94,7 @@ std::string formatExtrinsics(const Extrinsics& e) {
   const Eigen::Quaterniond q(e.X_parent_child.linear());
   const Eigen::Vector3d& t = e.X_parent_child.translation();
   std::ostringstream os;
-  os << std::setprecision(17);
+  os << std::setprecision(15);  // 1e-15 relative: ample for a pose, and readable
   os << "parent_frame: " << (e.parent_frame.empty() ? "base" : e.parent_frame) << "\n";
   os << "child_frame: " << (e.child_frame.empty() ? "camera" : e.child_frame) << "\n";
   os << "translation: [" << t.x() << ", " << t.y() << ", " << t.z() << "]\n";
