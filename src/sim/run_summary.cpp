@@ -70,6 +70,20 @@ std::string RunSummary::toJson() const {
   j["wall_time_s"] = wall_time_s;
   j["real_time_factor"] = wall_time_s > 0 ? duration_s / wall_time_s : 0.0;
   j["closest_approach_s"] = closest_approach_s;
+  j["safety"] = {{"supervised", safety.supervised},  // issue 5 (docs/safety.md)
+                 {"refused_steps", safety.refused_steps},
+                 {"stopping_steps", safety.stopping_steps},
+                 {"holding_steps", safety.holding_steps},
+                 {"resuming_steps", safety.resuming_steps},
+                 {"stale_steps", safety.stale_steps},
+                 {"unknown_steps", safety.unknown_steps},
+                 {"stops", safety.stops},
+                 {"first_stop_s", safety.first_stop_s ? json(*safety.first_stop_s) : json(nullptr)},
+                 {"max_perception_age_s", num(safety.max_perception_age_s)},
+                 {"joint_limit_violation_steps", safety.joint_limit_violation_steps},
+                 {"task_limit_violation_steps", safety.task_limit_violation_steps},
+                 {"obstacle_violation_steps", safety.obstacle_violation_steps},
+                 {"min_true_clearance_m", num(safety.min_true_clearance_m)}};
   return j.dump(2);
 }
 

@@ -13,6 +13,9 @@
 #include "setik/sim/goal_tracker.hpp"
 #include "setik/sim/shape_distance.hpp"
 #include "setik/sim/simulated_camera.hpp"
+#include "setik/control/safety_supervisor.hpp"  // issue 5
+#include "setik/perception/unknown_space.hpp"
+#include "setik/sim/fault_injection.hpp"
 
 namespace setik::sim {
 
@@ -34,6 +37,7 @@ struct CameraRig {
   std::vector<PointDistance> result;
   double next_frame_s = 0.0;
   std::uint64_t frame = 0;
+  Eigen::Isometry3d X_BC_used = Eigen::Isometry3d::Identity();  // perception's X_BC (calibration error)
 };
 
 struct SimulationRun::Impl {
@@ -48,6 +52,8 @@ struct SimulationRun::Impl {
   Controller ctrl;
   ControlInput in;
   ControlOutput out;
+  SafetySupervisor safety;          // fault handling around ctrl (sc.safety)
+  UnknownSpaceMonitor unknown_space;
   ArmSimulator arm;
   std::optional<GoalTracker> goal;
   int goal_task = -1;
@@ -76,7 +82,7 @@ struct SimulationRun::Impl {
 
   // column indices
   int col_t = 0, col_status = 0, col_q = 0, col_qd = 0, col_ee = 0, col_goal = 0, col_err = 0,
-      col_visit = 0, col_tasks = 0, col_cp = 0, col_solver = 0;
+      col_visit = 0, col_tasks = 0, col_cp = 0, col_solver = 0, col_safety = 0;
   static constexpr int kCpCols = 9;  // distance, closest xyz, found, true distance, point xyz
 
   Impl(const Scenario& s, RunOptions o)
@@ -86,7 +92,9 @@ struct SimulationRun::Impl {
         ctrl(s.model, s.controller),
         in(ctrl.makeInput()),
         out(ctrl.makeOutput()),
+        safety(ctrl, s.safety.supervisor),
         arm(s.model, s.arm, s.q0) {
+    installFaults(sc.faults, sc.seed, static_cast<int>(sc.cameras.size()), opt.hooks);  // issue 5
     dt = 1.0 / sc.control_rate_hz;
     total_steps = static_cast<long>(std::llround(sc.duration_s * sc.control_rate_hz));
     const RobotModel& model = *sc.model;
@@ -140,12 +148,14 @@ struct SimulationRun::Impl {
       rig.sim = std::make_unique<SimulatedDepthCamera>(sc.cameras[c], sc.seed, c);
       dopt.min_valid_depth_m = 0.0;
       dopt.max_valid_depth_m = sc.cameras[c].noise.max_range_m;
-      rig.filter = std::make_unique<SelfFilter>(sc.model, rig.sim->camera(), sc.cameras[c].X_BC, fo);
+      rig.X_BC_used = applyCalibrationError(sc.cameras[c].X_BC, sc.faults.calibration);
+      rig.filter = std::make_unique<SelfFilter>(sc.model, rig.sim->camera(), rig.X_BC_used, fo);
       rig.distances = std::make_unique<DepthDistanceEvaluator>(rig.sim->camera(), dopt);
       rig.filtered.resize(rig.sim->camera().width(), rig.sim->camera().height());
       rig.mask.resize(rig.sim->camera().width(), rig.sim->camera().height());
       rig.result.resize(static_cast<std::size_t>(ncp));
     }
+    unknown_space = UnknownSpaceMonitor(static_cast<int>(cams.size()), ncp, sc.safety.unknown_space);
 
     // Log layout.
     std::vector<std::string> cols;
@@ -182,12 +192,17 @@ struct SimulationRun::Impl {
       add("cp_" + cp.name + "_z");
     }
     col_solver = add("solver_us");
+    col_safety = add("safety_state");  // setik::SafetyState (0 normal, 1 stopping, 2 holding, 3 resuming, 4 refused)
+    add("safety_reasons");             // setik::safety_reason bits
+    add("perception_age_s");
+    add("unknown_points");
     log = RunLog(std::move(cols));
     if (opt.record_log) log.reserveRows(static_cast<std::size_t>(total_steps) + 1);
     solver_us.reserve(static_cast<std::size_t>(total_steps) + 1);
 
     // Summary skeleton.
     summary.scenario = sc.name;
+    summary.safety.supervised = sc.safety.enabled;
     summary.duration_s = sc.duration_s;
     summary.control_rate_hz = sc.control_rate_hz;
     summary.perception_rate_hz = sc.perceptionRateHz();
@@ -271,8 +286,10 @@ struct SimulationRun::Impl {
       if (opt.hooks.corrupt_depth) opt.hooks.corrupt_depth(static_cast<int>(c), frame, time, depth);
       t0 = Clock::now();
       rig.filter->filter(kin, depth, rig.filtered, &rig.mask);
-      rig.distances->evaluate(rig.filtered, sc.cameras[c].X_BC, kin, sc.controller.control_points, rig.result,
+      rig.distances->evaluate(rig.filtered, rig.X_BC_used, kin, sc.controller.control_points, rig.result,
                               static_cast<int>(c));
+      unknown_space.assess(static_cast<int>(c), *rig.distances, depth, rig.filtered, rig.X_BC_used, kin,
+                           sc.controller.control_points);  // raw frame: unknown ≠ free
       perception_ms.push_back(1e3 * secondsSince(t0));
       ++summary.frames;
       // Fuse: this camera's fresh result replaces its older contribution.
@@ -282,6 +299,7 @@ struct SimulationRun::Impl {
         held[i].valid = fused[i].found;
         held[i].p_B_obstacle = fused[i].p_B_obstacle;
         held[i].stamp = time;
+        held[i].unknown = unknown_space.unknown(static_cast<int>(i));
       }
       // Closest approach frame (this camera's view).
       if (opt.record_closest_frame)
@@ -345,7 +363,7 @@ struct SimulationRun::Impl {
     if (goal_task >= 0) in.goals[static_cast<std::size_t>(goal_task)].desired = target;
     if (opt.hooks.before_control) opt.hooks.before_control(t, in);
     const auto t0 = Clock::now();
-    const Status status = ctrl.update(in, out);
+    const Status status = sc.safety.enabled ? safety.update(ctrl, in, out) : ctrl.update(in, out);
     solver_us.push_back(1e6 * secondsSince(t0));
     record(t, status, p_ee, target);
     arm.step(out.qdot, dt);
@@ -365,12 +383,12 @@ struct SimulationRun::Impl {
     const RobotModel& model = *sc.model;
     const int n = model.dof();
     const Eigen::VectorXd& q = arm.q();
-    bool violated = false;
+    bool violated = false, v_joint = false, v_task = false, v_obstacle = false;
     for (int j = 0; j < n; ++j) {
       JointSummary& js = summary.joints[static_cast<std::size_t>(j)];
       js.min_rad = std::min(js.min_rad, q[j]);
       js.max_rad = std::max(js.max_rad, q[j]);
-      if (q[j] < js.lower_limit_rad || q[j] > js.upper_limit_rad) violated = true;
+      if (q[j] < js.lower_limit_rad || q[j] > js.upper_limit_rad) violated = v_joint = true;
     }
     std::size_t wall = 0;
     for (int k = 0; k < ctrl.numTasks(); ++k) {
@@ -387,14 +405,12 @@ struct SimulationRun::Impl {
       }
       if (ctrl.task(k).isSetBased()) {
         const Thresholds& th = ctrl.task(k).thresholds();
-        bool available = true;
-        if (type == "obstacle")
-          for (std::size_t i = 0; i < cp_task.size(); ++i)
-            if (cp_task[i] == k) available = held[i].valid;
-        if (available && (d.value < th.physical_lower || d.value > th.physical_upper)) violated = true;
+        // Obstacle tasks are judged below on the TRUE distance to the simulated solids, not on
+        // the perceived σ (issue 5): a perception error must not hide a violation.
+        const bool available = type != "obstacle";
+        if (available && (d.value < th.physical_lower || d.value > th.physical_upper)) violated = v_task = true;
       }
     }
-    if (violated) ++summary.safety_violations;
     if (!out.qdot.allFinite()) ++summary.non_finite_commands;
 
     double* row = opt.record_log ? log.appendRow() : nullptr;
@@ -417,6 +433,10 @@ struct SimulationRun::Impl {
         row[col_tasks + 2 * k + 1] = d.active ? 1.0 : 0.0;
       }
       row[col_solver] = solver_us.back();
+      row[col_safety] = static_cast<double>(static_cast<int>(out.safety.state));
+      row[col_safety + 1] = static_cast<double>(out.safety.reasons);
+      row[col_safety + 2] = out.safety.perception_age_s;
+      row[col_safety + 3] = static_cast<double>(out.safety.unknown_points);
     }
     const auto& cps = sc.controller.control_points;
     for (std::size_t i = 0; i < cps.size(); ++i) {
@@ -429,6 +449,11 @@ struct SimulationRun::Impl {
         cs.min_distance_at_s = time;
       }
       cs.min_true_distance_m = std::min(cs.min_true_distance_m, truth);
+      if (cp_task[i] >= 0) {
+        const double sigma_m = ctrl.task(cp_task[i]).thresholds().physical_lower;
+        summary.safety.min_true_clearance_m = std::min(summary.safety.min_true_clearance_m, truth - sigma_m);
+        if (truth < sigma_m) violated = v_obstacle = true;
+      }
       if (row) {
         double* c = row + col_cp + kCpCols * static_cast<int>(i);
         c[0] = held[i].valid ? dist : kNaN;
@@ -438,6 +463,11 @@ struct SimulationRun::Impl {
         for (int a = 0; a < 3; ++a) c[6 + a] = p[a];
       }
     }
+    if (violated) ++summary.safety_violations;
+    summary.safety.joint_limit_violation_steps += v_joint;
+    summary.safety.task_limit_violation_steps += v_task;
+    summary.safety.obstacle_violation_steps += v_obstacle;
+    if (sc.safety.enabled) summary.safety.add(time, out.safety);
   }
 
   void finalise() {

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "setik/control/safety_diagnostics.hpp"
+
 namespace setik::sim {
 
 // Median, 99th percentile and maximum of a sample (0 for an empty sample).
@@ -51,6 +53,27 @@ struct TaskActivity {
   std::optional<double> first_active_s;
 };
 
+// Fault handling of a run (issue 5, docs/safety.md): the SafetySupervisor's states and the
+// physical limits crossed, judged on the TRUE geometry (joint positions, the end effector
+// against the walls, control points against the simulated solids — never the perceived ones).
+struct SafetySummary {
+  bool supervised = false;             // the SafetySupervisor was in the loop
+  long refused_steps = 0;              // joint state refused (NaN/Inf, jump) or controller error
+  long stopping_steps = 0, holding_steps = 0, resuming_steps = 0;
+  long stale_steps = 0;                // steps with perception stale
+  long unknown_steps = 0;              // steps with a control point's surroundings unknown
+  int stops = 0;                       // entries into Stopping/Holding
+  std::optional<double> first_stop_s;  // first step of the first stop
+  double max_perception_age_s = 0.0;
+  long joint_limit_violation_steps = 0;  // a joint beyond its URDF limits
+  long task_limit_violation_steps = 0;   // a set-based task (joint limit, wall) beyond σ_m/σ_M
+  long obstacle_violation_steps = 0;     // a control point closer to a solid than its σ_m
+  double min_true_clearance_m = 1e300;   // min over steps and obstacle points of truth − σ_m
+  // One control step's supervisor outcome (src/sim/safety_summary.cpp).
+  void add(double t_s, const SafetyDiagnostics& d);
+  bool last_state_stopped_ = false;    // (bookkeeping of add())
+};
+
 struct RunSummary {
   std::string scenario;
   double duration_s = 0.0;
@@ -65,6 +88,7 @@ struct RunSummary {
   Stats perception_time_ms;    // self-filter + distances per camera frame
   Stats render_time_ms;        // simulated camera (ray casting + noise) per frame
   long safety_violations = 0;  // control steps in which a physical limit was crossed
+  SafetySummary safety;        // issue 5: supervisor states, violations by kind (true geometry)
   long non_finite_commands = 0;
   long control_steps = 0;
   long frames = 0;

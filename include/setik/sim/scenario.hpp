@@ -12,7 +12,9 @@
 #include "setik/robot_model.hpp"
 #include "setik/shape.hpp"
 #include "setik/sim/arm_simulator.hpp"
+#include "setik/sim/fault_spec.hpp"
 #include "setik/sim/person.hpp"
+#include "setik/sim/safety_spec.hpp"
 #include "setik/sim/simulated_camera.hpp"
 
 namespace setik::sim {
@@ -72,6 +74,9 @@ struct Scenario {
   std::vector<SceneObject> objects;
   std::vector<ScenePlane> planes;
   std::vector<Person> people;
+
+  SafetySpec safety;                // `safety:` — supervisor + unknown space (docs/safety.md)
+  FaultSpec faults;                 // `faults:` — fault injection (fault_injection.hpp)
 
   // The perception rate: the fastest camera's [Hz] (0 without cameras).
   double perceptionRateHz() const;

@@ -1,0 +1,31 @@
+// SafetySummary::add — accumulates the SafetySupervisor's per-step outcome (issue 5).
+#include <algorithm>
+#include <cmath>
+
+#include "setik/sim/run_summary.hpp"
+
+namespace setik::sim {
+
+void SafetySummary::add(double t_s, const SafetyDiagnostics& d) {
+  using namespace safety_reason;
+  const bool stopped_before = last_state_stopped_;
+  switch (d.state) {
+    case SafetyState::Refused: ++refused_steps; break;
+    case SafetyState::Stopping: ++stopping_steps; break;
+    case SafetyState::Holding: ++holding_steps; break;
+    case SafetyState::Resuming: ++resuming_steps; break;
+    case SafetyState::Normal: break;
+  }
+  const bool stopped = d.state == SafetyState::Stopping || d.state == SafetyState::Holding;
+  if (stopped && !stopped_before) {
+    ++stops;
+    if (!first_stop_s) first_stop_s = t_s;
+  }
+  last_state_stopped_ = stopped;
+  if (d.reasons & kPerceptionStale) ++stale_steps;
+  if (d.reasons & kObstacleUnknown) ++unknown_steps;
+  if (std::isfinite(d.perception_age_s)) max_perception_age_s = std::max(max_perception_age_s, d.perception_age_s);
+  else max_perception_age_s = d.perception_age_s;
+}
+
+}  // namespace setik::sim
