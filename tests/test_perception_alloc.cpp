@@ -1,0 +1,65 @@
+// The per-frame perception path makes no heap allocation once constructed: global operator
+// new is counted around renderer, self-filter, distances and ObstaclePerception::process.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "setik/control_point.hpp"
+#include "setik/perception/obstacle_perception.hpp"
+#include "support/perception_scene.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace setik;
+using namespace setik::test_support;
+
+TEST(PerceptionAllocation, PerFramePathDoesNotAllocate) {
+  auto model = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(SETIK_SOURCE_DIR "/robots/j2s7s300.urdf"));
+  const CameraModel cam(512, 424, 366.4, 367.1, 255.6, 204.0, {0.1, -0.3, 0.0, 0.0, 0.1});
+  Eigen::VectorXd q(7);
+  q << 4.71, 2.84, 0, 0.75, 4.62, 4.48, 4.88;
+  const Eigen::Isometry3d X_BC = lookAt({1.4, 0.9, 0.9}, {0, 0, 0.45});
+  std::vector<Shape> world{Shape::capsule(0.18, 0.8, translation({-0.2, 0.5, 0.5})), Shape::sphere(0.1, translation({0.3, 0.3, 0.6})),
+                           Shape::box({0.3, 0.3, 0.3}, translation({0.5, -0.4, 0.15})),
+                           Shape::cylinder(0.1, 0.4, translation({0.0, -0.5, 0.2}))};
+  std::vector<Plane> planes{Plane::fromPointNormal({0, 0, 0}, {0, 0, 1})};
+  DepthRenderer renderer(cam);
+  ObstaclePerception perception(model, cam, X_BC, paperControlPoints(*model));
+  renderer.render(world, planes, X_BC.inverse());
+  DepthImage frame = renderer.depth();
+  perception.process(q, frame);  // warm-up
+  const long before = g_allocations.load();
+  for (int i = 0; i < 5; ++i) {
+    world[0].X_parent_shape.translation().x() += 0.01;
+    q[1] += 0.01;
+    renderer.render(world, planes, X_BC.inverse());
+    std::copy(renderer.depth().data.begin(), renderer.depth().data.end(), frame.data.begin());
+    const auto r = perception.process(q, frame);
+    ASSERT_EQ(r.size(), 3u);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  // The counter works.
+  const long mark = g_allocations.load();
+  std::vector<int>* v = new std::vector<int>(10);
+  delete v;
+  EXPECT_GE(g_allocations.load() - mark, 2);
+}
