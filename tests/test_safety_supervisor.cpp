@@ -178,6 +178,42 @@ TEST(SafetySupervisor, UnknownSurroundingsOfAControlPointStopTheArm) {
   EXPECT_GT(r.out.qdot.norm(), 0.0);
 }
 
+TEST(SafetySupervisor, AnObstaclePerceivedInsideThePhysicalDistanceStopsTheArm) {
+  RobotModelPtr model = testing::jaco();
+  PaperHierarchyOptions po;
+  ControllerConfig cfg = paperCaseStudy1(*model, po);
+  for (auto& level : cfg.levels)
+    for (auto& t : level.tasks)
+      if (auto* ob = std::get_if<ObstacleTaskConfig>(&t)) ob->physical_distance = 0.2;
+  Controller ctrl(model, cfg);
+  SafetySupervisor safety(ctrl);
+  ControlInput in = ctrl.makeInput();
+  ControlOutput out = ctrl.makeOutput();
+  in.goals[static_cast<std::size_t>(ctrl.taskIndex("ee_position"))].desired = Eigen::Vector3d(0.5, 0.4, 0.7);
+  Eigen::VectorXd q = testing::jacoHome();
+  Kinematics kin(model);
+  for (int k = 0; k < 60; ++k) {
+    in.time = k * kDt;
+    in.q = q;
+    for (auto& o : in.obstacles) o.stamp = in.time;
+    kin.update(q);
+    const ControlPoint& hand = cfg.control_points[2];
+    const Eigen::Vector3d p_hand = kin.X_B_link(hand.link_index) * hand.p_link;
+    if (k >= 30) {  // an obstacle point 5 cm from the hand (σ_m = 20 cm)
+      in.obstacles[2].valid = true;
+      in.obstacles[2].p_B_obstacle = p_hand + Eigen::Vector3d(0, 0, 0.05);
+    }
+    const Status s = safety.update(ctrl, in, out);
+    if (k < 30) EXPECT_EQ(s, Status::Ok);
+    else {
+      EXPECT_EQ(s, Status::Stopping);
+      EXPECT_TRUE(out.safety.reasons & safety_reason::kObstacleInside);
+    }
+    q += out.qdot * kDt;
+  }
+  EXPECT_EQ(out.qdot.norm(), 0.0);  // 30 cycles at 3 rad/s² stop any Jaco joint speed
+}
+
 TEST(SafetySupervisor, ANonFiniteObstaclePointIsNeverUsed) {
   Rig r;
   for (int k = 0; k < 30; ++k) ASSERT_EQ(r.step(), Status::Ok);

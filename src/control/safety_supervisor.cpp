@@ -7,6 +7,7 @@
 
 #include "setik/control/controller.hpp"
 #include "setik/error.hpp"
+#include "setik/tasks/obstacle_task.hpp"
 
 namespace setik {
 
@@ -27,7 +28,7 @@ std::string reasonsToString(std::uint32_t reasons) {
       {kPerceptionStale, "perception_stale"}, {kObstacleUnknown, "obstacle_unknown"},
       {kStateNonFinite, "state_non_finite"},  {kStateJump, "state_jump"},
       {kControllerError, "controller_error"}, {kObstacleNonFinite, "obstacle_non_finite"},
-      {kStopRequested, "stop_requested"}};
+      {kStopRequested, "stop_requested"}, {kObstacleInside, "obstacle_inside_physical"}};
   std::string s;
   for (const auto& n : kNames)
     if (reasons & n.bit) s += (s.empty() ? "" : "|") + std::string(n.name);
@@ -65,6 +66,11 @@ SafetySupervisor::SafetySupervisor(const Controller& controller, SafetyConfig co
   }
   q_accepted_ = Eigen::VectorXd::Zero(n_);
   qdot_last_ = Eigen::VectorXd::Zero(n_);
+  for (int k = 0; k < controller.numTasks(); ++k)
+    if (dynamic_cast<const ObstacleTask*>(&controller.task(k))) {
+      obstacle_tasks_.push_back(k);
+      obstacle_sigma_m_.push_back(controller.task(k).thresholds().physical_lower);
+    }
 }
 
 void SafetySupervisor::reset() {
@@ -179,11 +185,16 @@ Status SafetySupervisor::update(Controller& controller, const ControlInput& in, 
     if (out.safety.unknown_points > 0 && config_.stop_on_unknown) fault |= kObstacleUnknown;
   }
   if (stop_requested_) fault |= kStopRequested;
-  out.safety.reasons |= fault;
 
   // ---- 3. the controller (diagnostics kept even when its command is overridden)
   const Status cs = controller.update(in, out);
   const double dt = has_cmd_ ? std::clamp(in.time - t_cmd_, 0.0, 1.0) : 0.0;
+  if (cs == Status::Ok && config_.stop_inside_physical && config_.check_perception)
+    for (std::size_t i = 0; i < obstacle_tasks_.size(); ++i) {
+      const double sigma = out.tasks[static_cast<std::size_t>(obstacle_tasks_[i])].value;  // inf: unavailable
+      if (sigma < obstacle_sigma_m_[i]) fault |= kObstacleInside;
+    }
+  out.safety.reasons |= fault;
   if (cs != Status::Ok && fault == kNone) {
     out.safety.reasons |= kControllerError;
     return refuse(out, cs, in.time);

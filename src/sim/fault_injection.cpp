@@ -268,6 +268,7 @@ SafetySpec readSafetySpec(YamlReader r) {
   c.jump_ratio = r.number("jump_ratio", c.jump_ratio);
   c.jump_abs_rad = r.number("jump_abs_rad", c.jump_abs_rad);
   c.stop_on_unknown = r.boolean("stop_on_unknown", c.stop_on_unknown);
+  c.stop_inside_physical = r.boolean("stop_inside_physical", c.stop_inside_physical);
   c.check_perception = r.boolean("check_perception", c.check_perception);
   if (r.has("unknown_space")) {
     YamlReader u = r.child("unknown_space");

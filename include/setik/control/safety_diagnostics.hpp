@@ -25,6 +25,7 @@ constexpr std::uint32_t kStateJump = 1u << 3;         // q moved farther than th
 constexpr std::uint32_t kControllerError = 1u << 4;   // the controller refused the cycle itself
 constexpr std::uint32_t kObstacleNonFinite = 1u << 5; // an obstacle point marked valid has NaN/Inf
 constexpr std::uint32_t kStopRequested = 1u << 6;     // SafetySupervisor::requestStop(true)
+constexpr std::uint32_t kObstacleInside = 1u << 7;    // a perceived obstacle closer than σ_m
 }  // namespace safety_reason
 
 const char* toString(SafetyState state);

@@ -16,7 +16,10 @@
 //     obstacle stamp exceeds perception_timeout_s (no new frame, or frames older than that,
 //     or a stamp in the future by more than the timeout). A control point whose obstacle
 //     input is flagged unknown (ObstacleInput::unknown: its surroundings could not be seen) or
-//     holds a non-finite point is treated as occupied space of unknown distance.
+//     holds a non-finite point is treated as occupied space of unknown distance. An obstacle
+//     perceived closer than its obstacle task's physical distance σ_m (e.g. a camera blocked
+//     by a measured surface: every point lies in its shadow, distance ≈ 0, and the task's
+//     direction is undefined) is treated the same way.
 //  3. The controller runs (its diagnostics stay available). If it refuses the cycle, q̇ = 0.
 //  4. On a perception fault: stop with bounded deceleration — q̇ = s·q̇_last with the largest
 //     joint speed reduced by at most max_deceleration·dt per cycle (every joint decelerates at
@@ -26,11 +29,12 @@
 //     largest joint speed grows by at most max_acceleration·dt per cycle (a positive uniform
 //     scale keeps the set-based decisions valid). After a refused cycle the same ramp applies.
 // Status: Ok (Normal, Resuming), PerceptionStale (stopping/holding, stale data), Stopping
-// (stopping/holding for unknown space or a stop request), InvalidInput / StateJump /
+// (stopping/holding for unknown space, an obstacle inside σ_m or a stop request), InvalidInput / StateJump /
 // NonFiniteResult (refused). ControlOutput::safety says the state and every reason.
 // No heap allocation per cycle. Not thread-safe (one per control thread, like the Controller).
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "setik/control/control_io.hpp"
 #include "setik/control/safety_diagnostics.hpp"
@@ -48,6 +52,7 @@ struct SafetyConfig {
   double jump_abs_rad = 0.01;           // plus this absolute tolerance [rad|m]
   bool check_perception = true;         // stale / unknown checks (only with control points)
   bool stop_on_unknown = true;          // unknown surroundings of a control point → stop
+  bool stop_inside_physical = true;     // a perceived obstacle closer than its task's σ_m → stop
   // Throws setik::Error(source, "safety.<field>", reason).
   void validate(const std::string& source = "safety config") const;
 };
@@ -77,6 +82,8 @@ class SafetySupervisor {
   int num_points_ = 0;
   Eigen::VectorXd qdot_max_, lower_, upper_;
   Eigen::Array<bool, Eigen::Dynamic, 1> continuous_;
+  std::vector<int> obstacle_tasks_;      // indices of the controller's obstacle tasks
+  std::vector<double> obstacle_sigma_m_; // their physical distances σ_m [m]
   Eigen::VectorXd q_accepted_, qdot_last_;
   double t_accepted_ = 0.0, t_cmd_ = 0.0;
   bool has_accepted_ = false, has_cmd_ = false;

@@ -10,6 +10,7 @@
 //     jump_ratio: 1.5
 //     jump_abs_rad: 0.01
 //     stop_on_unknown: true
+//     stop_inside_physical: true
 //     unknown_space: {max_lost_fraction: 0.5, min_expected_pixels: 500, own_pixel_radius: 2,
 //                     own_invalid_fraction: 0.5, outside_view_is_unknown: false}
 #include "setik/control/safety_supervisor.hpp"
