@@ -1,0 +1,258 @@
+// Acceptance of the paper's two case studies (issue 4), from the outputs of `setik run`
+// (summary.json and log.csv), plus the ablation proving the checks can fail: case study 1
+// without its obstacle tasks does come closer than 0.35 m.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kSource = SETIK_SOURCE_DIR;
+
+struct RunOutput {
+  json summary;
+  std::vector<std::string> header;
+  std::map<std::string, std::vector<double>> col;
+  fs::path dir;
+  int exit_code = -1;
+  const std::vector<double>& operator[](const std::string& name) const {
+    auto it = col.find(name);
+    if (it == col.end()) throw std::runtime_error("log.csv has no column " + name);
+    return it->second;
+  }
+};
+
+RunOutput runScenario(const std::string& scenario, const std::string& tag, bool plots) {
+  RunOutput out;
+  out.dir = fs::temp_directory_path() / ("setik_case_" + tag + "_" + std::to_string(::getpid()));
+  fs::remove_all(out.dir);
+  const std::string cmd = std::string("\"") + SETIK_CLI + "\" run \"" + scenario + "\" --out \"" + out.dir.string() +
+                          "\" --quiet" + (plots ? "" : " --no-plots") + " > \"" + out.dir.string() + ".stdout\" 2>&1";
+  const int rc = std::system(cmd.c_str());
+  out.exit_code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  std::ifstream js(out.dir / "summary.json");
+  if (!js) return out;
+  js >> out.summary;
+  std::ifstream csv(out.dir / "log.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) out.header.push_back(h);
+  while (std::getline(csv, line)) {
+    std::stringstream ls(line);
+    std::size_t i = 0;
+    for (std::string cell; std::getline(ls, cell, ','); ++i)
+      out.col[out.header.at(i)].push_back(cell == "nan" ? std::nan("") : std::stod(cell));
+  }
+  return out;
+}
+
+// Case study 1 with the obstacle level removed (the hierarchy is otherwise identical).
+std::string ablationScenario() {
+  YAML::Node doc = YAML::LoadFile(kSource + "/scenarios/case_study_1.yaml");
+  doc["name"] = "case_study_1_no_obstacle_tasks";
+  doc["robot"]["urdf"] = kSource + "/robots/j2s7s300.urdf";
+  YAML::Node levels = doc["controller"]["hierarchy"];
+  YAML::Node kept(YAML::NodeType::Sequence);
+  for (const auto& level : levels)
+    if (level["name"].as<std::string>() != "obstacle_avoidance") kept.push_back(level);
+  doc["controller"]["hierarchy"] = kept;
+  const fs::path p = fs::temp_directory_path() / ("setik_case1_ablation_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(p) << doc;
+  return p.string();
+}
+
+double minFinite(const std::vector<double>& v) {
+  double m = INFINITY;
+  for (double x : v)
+    if (std::isfinite(x)) m = std::min(m, x);
+  return m;
+}
+
+// Time window [t0, t1] of a log.
+std::vector<std::size_t> rowsBetween(const RunOutput& r, double t0, double t1) {
+  std::vector<std::size_t> rows;
+  const auto& t = r["t_s"];
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= t0 && t[i] <= t1) rows.push_back(i);
+  return rows;
+}
+
+const std::vector<std::string> kPoints = {"j2s7s300_joint_4", "j2s7s300_joint_6", "j2s7s300_joint_7"};
+
+// The person of case study 1 is near from 33 s (starts stepping in) to 55.5 s (back out).
+constexpr double kNearFrom = 33.0, kNearTo = 55.5;
+
+class CaseStudy1 : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { run_ = new RunOutput(runScenario(kSource + "/scenarios/case_study_1.yaml", "1", true)); }
+  static void TearDownTestSuite() {
+    fs::remove_all(run_->dir);
+    delete run_;
+  }
+  static RunOutput* run_;
+};
+RunOutput* CaseStudy1::run_ = nullptr;
+
+TEST_F(CaseStudy1, RunsAndWritesEveryOutput) {
+  ASSERT_EQ(run_->exit_code, 0);
+  for (const char* f : {"log.csv", "summary.json", "position_error.png", "distances.png", "joints.png",
+                        "end_effector.png", "closest_approach.png"})
+    EXPECT_TRUE(fs::is_regular_file(run_->dir / f)) << f;
+  const json& s = run_->summary;
+  for (const char* k : {"scenario", "duration_s", "control_rate_hz", "perception_rate_hz", "control_points", "joints",
+                        "walls", "waypoints", "solver_time_us", "perception_time_ms", "safety_violations"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_EQ(s["scenario"], "case_study_1");
+  EXPECT_DOUBLE_EQ(s["control_rate_hz"].get<double>(), 100.0);
+  EXPECT_DOUBLE_EQ(s["perception_rate_hz"].get<double>(), 30.0);
+  EXPECT_EQ(s["safety_violations"].get<long>(), 0);
+  EXPECT_EQ(run_->col.at("t_s").size(), 7501u);  // 75 s at 100 Hz, both ends included
+  for (const char* k : {"median", "p99", "max"}) {
+    EXPECT_GT(s["solver_time_us"][k].get<double>(), 0.0);
+    EXPECT_GT(s["perception_time_ms"][k].get<double>(), 0.0);
+  }
+}
+
+TEST_F(CaseStudy1, WaypointsReachedWhileNobodyIsNear) {
+  const json& wps = run_->summary["waypoints"];
+  ASSERT_GE(wps.size(), 5u);
+  int checked = 0;
+  for (const auto& w : wps) {
+    const double started = w["started_at_s"].get<double>();
+    if (w["reached_at_s"].is_null()) {
+      ADD_FAILURE() << "a waypoint visit from " << started << " s was never reached";
+      continue;
+    }
+    const double reached = w["reached_at_s"].get<double>();
+    EXPECT_LE(w["final_error_m"].get<double>(), 0.005);
+    if (reached < kNearFrom || started > kNearTo) ++checked;
+  }
+  EXPECT_GE(checked, 4);
+}
+
+TEST_F(CaseStudy1, PersonCloseStopsTheArmShortAndDistancesHold) {
+  // While the person stands close (after the arm has had 2 s to run into them), the end
+  // effector stays short of its waypoint.
+  const auto rows = rowsBetween(*run_, 38.0, 53.0);
+  ASSERT_FALSE(rows.empty());
+  for (std::size_t i : rows) ASSERT_GT((*run_)["ee_error_m"][i], 0.05) << "t = " << (*run_)["t_s"][i];
+  // Every control point stays at or above 0.35 m − 1 cm, measured and in truth.
+  for (const auto& cp : kPoints) {
+    EXPECT_GE(minFinite((*run_)["cp_" + cp + "_distance_m"]), 0.35 - 0.01) << cp;
+    EXPECT_GE(minFinite((*run_)["cp_" + cp + "_true_distance_m"]), 0.35 - 0.01) << cp;
+  }
+  // The hand and wrist tasks are the ones that stop it.
+  double active7 = 0;
+  for (std::size_t i : rows) active7 += (*run_)["task_obstacle_j2s7s300_joint_7_active"][i];
+  EXPECT_GT(active7, 0.5 * static_cast<double>(rows.size()));
+}
+
+TEST_F(CaseStudy1, Joint4LimitTaskActivatesAndJointsStayInsideLimits) {
+  double active = 0;
+  for (double a : (*run_)["task_limit_j2s7s300_joint_4_active"]) active += a;
+  EXPECT_GE(active, 1.0);
+  for (const auto& j : run_->summary["joints"]) {
+    if (j["lower_limit_rad"].is_null()) continue;
+    EXPECT_GE(j["min_rad"].get<double>(), j["lower_limit_rad"].get<double>()) << j["name"];
+    EXPECT_LE(j["max_rad"].get<double>(), j["upper_limit_rad"].get<double>()) << j["name"];
+  }
+}
+
+TEST_F(CaseStudy1, NextWaypointReachedAfterThePersonLeaves) {
+  bool found = false;
+  for (const auto& w : run_->summary["waypoints"]) {
+    const double started = w["started_at_s"].get<double>();
+    if (started < kNearFrom || started > kNearTo) continue;  // the visit interrupted by the person
+    found = true;
+    ASSERT_FALSE(w["reached_at_s"].is_null());
+    EXPECT_GT(w["reached_at_s"].get<double>(), kNearTo);
+    EXPECT_LE(w["final_error_m"].get<double>(), 0.005);
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(CaseStudy1Ablation, WithoutObstacleTasksTheArmComesCloserThanTheThreshold) {
+  const std::string scenario = ablationScenario();
+  const RunOutput r = runScenario(scenario, "1_ablation", false);
+  fs::remove(scenario);
+  ASSERT_EQ(r.exit_code, 0);
+  double measured = INFINITY, truth = INFINITY;
+  for (const auto& cp : kPoints) {
+    measured = std::min(measured, minFinite(r["cp_" + cp + "_distance_m"]));
+    truth = std::min(truth, minFinite(r["cp_" + cp + "_true_distance_m"]));
+  }
+  EXPECT_LT(measured, 0.35);
+  EXPECT_LT(truth, 0.35);
+  fs::remove_all(r.dir);
+}
+
+class CaseStudy2 : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { run_ = new RunOutput(runScenario(kSource + "/scenarios/case_study_2.yaml", "2", false)); }
+  static void TearDownTestSuite() {
+    fs::remove_all(run_->dir);
+    delete run_;
+  }
+  static RunOutput* run_;
+};
+RunOutput* CaseStudy2::run_ = nullptr;
+
+TEST_F(CaseStudy2, EndEffectorStaysInsideTheWallBox) {
+  ASSERT_EQ(run_->exit_code, 0);
+  ASSERT_EQ(run_->summary["walls"].size(), 6u);
+  for (const auto& w : run_->summary["walls"]) EXPECT_GE(w["min_signed_distance_m"].get<double>(), -0.005) << w["name"];
+  // Independently from the log's end-effector coordinates.
+  for (std::size_t i = 0; i < (*run_)["t_s"].size(); ++i) {
+    ASSERT_LE(std::abs((*run_)["ee_x"][i]), 0.505);
+    ASSERT_LE(std::abs((*run_)["ee_y"][i]), 0.505);
+    ASSERT_GE((*run_)["ee_z"][i], 0.195);
+    ASSERT_LE((*run_)["ee_z"][i], 0.905);
+  }
+}
+
+TEST_F(CaseStudy2, DistancesStayAboveThresholdsAndJointsInsideLimits) {
+  for (const auto& cp : run_->summary["control_points"]) {
+    const std::string name = cp["name"];
+    const double threshold = cp["safety_threshold_m"].get<double>();
+    EXPECT_GE(minFinite((*run_)["cp_" + name + "_distance_m"]), threshold - 0.02) << name;
+    EXPECT_GE(minFinite((*run_)["cp_" + name + "_true_distance_m"]), threshold - 0.02) << name;
+  }
+  for (const auto& j : run_->summary["joints"]) {
+    if (j["lower_limit_rad"].is_null()) continue;
+    EXPECT_GE(j["min_rad"].get<double>(), j["lower_limit_rad"].get<double>()) << j["name"];
+    EXPECT_LE(j["max_rad"].get<double>(), j["upper_limit_rad"].get<double>()) << j["name"];
+  }
+  EXPECT_EQ(run_->summary["safety_violations"].get<long>(), 0);
+}
+
+TEST_F(CaseStudy2, TheArmMovesAwayFromTheHand) {
+  const auto& x = (*run_)["ee_x"];
+  const auto& y = (*run_)["ee_y"];
+  const auto& z = (*run_)["ee_z"];
+  double max_disp = 0;
+  for (std::size_t i : rowsBetween(*run_, 6.0, 42.0))
+    max_disp = std::max(max_disp, std::sqrt(std::pow(x[i] - x[0], 2) + std::pow(y[i] - y[0], 2) + std::pow(z[i] - z[0], 2)));
+  EXPECT_GT(max_disp, 0.10);
+  // Obstacle tasks did the pushing (they were active), and the arm went back home at the end.
+  double active = 0;
+  for (const auto& cp : kPoints)
+    for (double a : (*run_)["task_obstacle_" + cp + "_active"]) active += a;
+  EXPECT_GT(active, 100.0);
+  const std::size_t last = x.size() - 1;
+  EXPECT_LT(std::sqrt(std::pow(x[last] - x[0], 2) + std::pow(y[last] - y[0], 2) + std::pow(z[last] - z[0], 2)), 0.01);
+}
+
+}  // namespace
