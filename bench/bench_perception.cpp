@@ -141,3 +141,30 @@ BENCHMARK(BM_BruteForcePointCloudBaseline)->Unit(benchmark::kMicrosecond)->Repet
 }  // namespace
 
 BENCHMARK_MAIN();
+
+namespace {
+// The simulator's Kinect: robot visual geometry + person + floor + wall, 1 or 2 threads.
+void BM_RenderKinectScene(benchmark::State& state) {
+  const Scene& s = scene();
+  RenderOptions o;
+  o.threads = static_cast<int>(state.range(0));
+  DepthRenderer r(s.camera, o);
+  Kinematics kin(s.model);
+  kin.update(s.q);
+  const Isometry3d X_CB = s.X_BC.inverse();
+  const std::vector<Shape> person{Shape::capsule(0.18, 0.8, translation({-0.3, 0.4, 0.5})),
+                                  Shape::sphere(0.11, translation({-0.3, 0.4, 1.2}))};
+  const Plane floor = Plane::fromPointNormal({0, 0, -0.01}, {0, 0, 1}).transformed(X_CB);
+  const Plane wall = Plane::fromPointNormal({-1.5, 0, 0}, {1, 0, 0}).transformed(X_CB);
+  for (auto _ : state) {
+    r.begin();
+    drawRobot(r, kin, X_CB, true);
+    for (std::size_t i = 0; i < person.size(); ++i) r.draw(person[i], X_CB * person[i].X_parent_shape, static_cast<int>(i));
+    r.drawPlane(floor, 10);
+    r.drawPlane(wall, 11);
+    r.finish();
+    benchmark::DoNotOptimize(r.depth().data.data());
+  }
+}
+BENCHMARK(BM_RenderKinectScene)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+}  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "setik/error.hpp"
 #include "setik/perception/camera.hpp"
 #include "setik/render/depth_renderer.hpp"
 
@@ -332,4 +333,40 @@ TEST(DepthRenderer, WorldFrameFormAndIncrementalClearing) {
   EXPECT_EQ(r.depth().at(10, 10), 0.0f);
   EXPECT_EQ(r.labels().at(10, 10), -1);
   EXPECT_NEAR(r.depth().at(256, 207), 1.5, 1e-6);
+}
+
+TEST(DepthRenderer, TwoThreadsAreBitIdenticalToOne) {
+  const CameraModel cam = distorted(256, 212);
+  RenderOptions two;
+  two.threads = 2;
+  DepthRenderer r1(cam), r2(cam, two);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (int scene = 0; scene < 20; ++scene) {
+    std::vector<Shape> shapes;
+    for (int i = 0; i < 12; ++i) {
+      Isometry3d X = Isometry3d::Identity();
+      X.linear() = Eigen::Quaterniond(U(rng), U(rng), U(rng), U(rng)).normalized().toRotationMatrix();
+      X.translation() = Vector3d(1.5 * U(rng), 1.2 * U(rng), 1.5 + 1.4 * U(rng));
+      const double a = 0.05 + 0.2 * (U(rng) + 1), b = 0.05 + 0.3 * (U(rng) + 1);
+      const ShapeType types[] = {ShapeType::Box, ShapeType::Sphere, ShapeType::Cylinder, ShapeType::Capsule};
+      Shape s = Shape::capsule(a, b, X);
+      s.type = types[i % 4];
+      s.box_size_m = Vector3d(a, b, a + b);
+      shapes.push_back(s);
+    }
+    std::vector<Plane> planes{Plane::fromPointNormal({0, 0.8, 0}, {0, 1, 0.1 * U(rng)})};
+    r1.render(shapes, scene % 2 ? std::span<const Plane>(planes) : std::span<const Plane>());
+    r2.render(shapes, scene % 2 ? std::span<const Plane>(planes) : std::span<const Plane>());
+    ASSERT_EQ(r1.depth().data, r2.depth().data) << scene;
+    ASSERT_EQ(r1.labels().data, r2.labels().data) << scene;
+  }
+  RenderOptions bad;
+  bad.threads = 3;
+  EXPECT_THROW(DepthRenderer(cam, bad), setik::Error);
+  RenderOptions few = two;
+  few.max_primitives = 2;
+  DepthRenderer r3(cam, few);
+  std::vector<Shape> three(3, Shape::sphere(0.1, at({0, 0, 1})));
+  EXPECT_THROW(r3.render(three), setik::Error);
 }

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 
 #include "setik/error.hpp"
 
@@ -60,6 +63,25 @@ bool cylinderInterval(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double
 }
 }  // namespace
 
+struct DepthRenderer::Primitive {
+  bool plane = false;
+  Shape shape;
+  Eigen::Isometry3d X_CS = Eigen::Isometry3d::Identity();
+  Plane plane_C;
+  Rect rect{0, -1, 0, -1};
+  int id = -1;
+};
+
+// One persistent helper thread: finish() hands it a row range and waits for it.
+struct DepthRenderer::Worker {
+  std::mutex m;
+  std::condition_variable cv;
+  int v_begin = 0, v_end = 0;
+  unsigned long job = 0, done = 0;
+  bool stop = false;
+  std::thread thread;
+};
+
 bool DepthRenderer::intersect(const Shape& shape, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                               double& t_in, double& t_out) {
   switch (shape.type) {
@@ -109,9 +131,48 @@ DepthRenderer::DepthRenderer(const CameraModel& camera, RenderOptions options)
     throw Error("RenderOptions", "near_clip_m", "must be positive and finite");
   if (!(options_.min_range_m >= 0) || !(options_.max_range_m > options_.min_range_m))
     throw Error("RenderOptions", "min_range_m/max_range_m", "need 0 <= min_range_m < max_range_m");
+  if (options_.threads != 1 && options_.threads != 2)
+    throw Error("RenderOptions", "threads", "must be 1 or 2, got " + std::to_string(options_.threads));
+  if (options_.max_primitives < 1) throw Error("RenderOptions", "max_primitives", "must be positive");
   depth_.resize(camera_.width(), camera_.height(), 0.0f);
   if (options_.labels) labels_.resize(camera_.width(), camera_.height(), -1);
   previous_ = {0, camera_.width() - 1, 0, camera_.height() - 1};
+  if (options_.threads == 2) {
+    primitives_.reserve(static_cast<std::size_t>(options_.max_primitives));
+    worker_ = std::make_unique<Worker>();
+    worker_->thread = std::thread([this] {
+      Worker& w = *worker_;
+      unsigned long seen = 0;
+      for (;;) {
+        int b, e;
+        {
+          std::unique_lock<std::mutex> lock(w.m);
+          w.cv.wait(lock, [&] { return w.stop || w.job != seen; });
+          if (w.stop) return;
+          seen = w.job;
+          b = w.v_begin;
+          e = w.v_end;
+        }
+        rasterizeRows(b, e);
+        {
+          std::lock_guard<std::mutex> lock(w.m);
+          w.done = seen;
+        }
+        w.cv.notify_all();
+      }
+    });
+  }
+}
+
+DepthRenderer::~DepthRenderer() {
+  if (worker_) {
+    {
+      std::lock_guard<std::mutex> lock(worker_->m);
+      worker_->stop = true;
+    }
+    worker_->cv.notify_all();
+    worker_->thread.join();
+  }
 }
 
 void DepthRenderer::grow(const Rect& r) {
@@ -137,6 +198,7 @@ void DepthRenderer::begin() {
   }
   touched_ = {0, -1, 0, -1};
   previous_ = {0, -1, 0, -1};
+  primitives_.clear();
 }
 
 bool DepthRenderer::screenBounds(const Shape& shape, const Eigen::Isometry3d& X_CS, Rect& r) const {
@@ -172,17 +234,78 @@ bool DepthRenderer::screenBounds(const Shape& shape, const Eigen::Isometry3d& X_
 }
 
 void DepthRenderer::draw(const Shape& shape, const Eigen::Isometry3d& X_CS, int id) {
-  Rect r;
-  if (!screenBounds(shape, X_CS, r)) return;
-  grow(r);
-  const Eigen::Matrix3d R_SC = X_CS.linear().transpose();
-  const Eigen::Vector3d o_S = -R_SC * X_CS.translation();
-  const Eigen::Vector3d a = R_SC.col(2), bx = R_SC.col(0), by = R_SC.col(1);
-  const double zn = options_.near_clip_m;
+  Primitive p;
+  if (!screenBounds(shape, X_CS, p.rect)) return;
+  grow(p.rect);
+  p.shape = shape;
+  p.X_CS = X_CS;
+  p.id = id;
+  if (worker_) {
+    if (primitives_.size() >= static_cast<std::size_t>(options_.max_primitives))
+      throw Error("DepthRenderer", "draw", "more than RenderOptions::max_primitives (" +
+                                               std::to_string(options_.max_primitives) + ") primitives in one frame");
+    primitives_.push_back(p);
+    return;
+  }
+  rasterize(p, p.rect.v0, p.rect.v1 + 1);
+}
+
+void DepthRenderer::drawPlane(const Plane& plane, int id) {
+  Primitive p;
+  p.plane = true;
+  p.plane_C = plane;
+  p.id = id;
+  p.rect = {0, camera_.width() - 1, 0, camera_.height() - 1};
+  grow(p.rect);
+  if (worker_) {
+    if (primitives_.size() >= static_cast<std::size_t>(options_.max_primitives))
+      throw Error("DepthRenderer", "drawPlane", "more than RenderOptions::max_primitives primitives in one frame");
+    primitives_.push_back(p);
+    return;
+  }
+  rasterize(p, 0, camera_.height());
+}
+
+void DepthRenderer::rasterizeRows(int v_begin, int v_end) {
+  for (const Primitive& p : primitives_) rasterize(p, v_begin, v_end);
+}
+
+void DepthRenderer::rasterize(const Primitive& p, int v_begin, int v_end) {
+  const Rect& r = p.rect;
+  const int vb = std::max(v_begin, r.v0), ve = std::min(v_end, r.v1 + 1);
+  if (vb >= ve) return;
   const int w = camera_.width();
   const double* rx = camera_.raysX();
   const double* ry = camera_.raysY();
-  for (int v = r.v0; v <= r.v1; ++v) {
+  const double zn = options_.near_clip_m;
+  const int id = p.id;
+  if (p.plane) {
+    const Eigen::Vector3d& n = p.plane_C.normal;
+    const double offset = p.plane_C.offset_m;
+    for (int v = vb; v < ve; ++v) {
+      float* drow = depth_.row(v);
+      std::int32_t* lrow = options_.labels ? labels_.row(v) : nullptr;
+      const std::size_t base = static_cast<std::size_t>(v) * w;
+      for (int u = r.u0; u <= r.u1; ++u) {
+        const double x = rx[base + u], y = ry[base + u];
+        const double den = n.x() * x + n.y() * y + n.z();
+        if (!(den != 0.0)) continue;  // also skips NaN rays
+        const double t = offset / den;
+        if (!(t >= zn) || !std::isfinite(t)) continue;
+        const float z = static_cast<float>(t);
+        if (drow[u] == 0.0f || z < drow[u]) {
+          drow[u] = z;
+          if (lrow) lrow[u] = id;
+        }
+      }
+    }
+    return;
+  }
+  const Shape& shape = p.shape;
+  const Eigen::Matrix3d R_SC = p.X_CS.linear().transpose();
+  const Eigen::Vector3d o_S = -R_SC * p.X_CS.translation();
+  const Eigen::Vector3d a = R_SC.col(2), bx = R_SC.col(0), by = R_SC.col(1);
+  for (int v = vb; v < ve; ++v) {
     float* drow = depth_.row(v);
     std::int32_t* lrow = options_.labels ? labels_.row(v) : nullptr;
     const std::size_t base = static_cast<std::size_t>(v) * w;
@@ -203,36 +326,26 @@ void DepthRenderer::draw(const Shape& shape, const Eigen::Isometry3d& X_CS, int 
   }
 }
 
-void DepthRenderer::drawPlane(const Plane& plane, int id) {
-  const int w = camera_.width(), h = camera_.height();
-  grow({0, w - 1, 0, h - 1});
-  const double* rx = camera_.raysX();
-  const double* ry = camera_.raysY();
-  const double zn = options_.near_clip_m;
-  const Eigen::Vector3d& n = plane.normal;
-  for (int v = 0; v < h; ++v) {
-    float* drow = depth_.row(v);
-    std::int32_t* lrow = options_.labels ? labels_.row(v) : nullptr;
-    const std::size_t base = static_cast<std::size_t>(v) * w;
-    for (int u = 0; u < w; ++u) {
-      const double x = rx[base + u], y = ry[base + u];
-      const double den = n.x() * x + n.y() * y + n.z();
-      if (!(den != 0.0)) continue;  // also skips NaN rays
-      const double t = plane.offset_m / den;
-      if (!(t >= zn) || !std::isfinite(t)) continue;
-      const float z = static_cast<float>(t);
-      if (drow[u] == 0.0f || z < drow[u]) {
-        drow[u] = z;
-        if (lrow) lrow[u] = id;
-      }
-    }
-  }
-}
-
 void DepthRenderer::finish() {
   previous_ = touched_;
   const Rect& r = touched_;
   if (r.empty()) return;
+  if (worker_) {
+    // Split the touched rows in two halves: the worker takes the lower one.
+    const int mid = (r.v0 + r.v1 + 1) / 2;
+    Worker& w = *worker_;
+    unsigned long job;
+    {
+      std::lock_guard<std::mutex> lock(w.m);
+      w.v_begin = mid;
+      w.v_end = r.v1 + 1;
+      job = ++w.job;
+    }
+    w.cv.notify_all();
+    rasterizeRows(r.v0, mid);
+    std::unique_lock<std::mutex> lock(w.m);
+    w.cv.wait(lock, [&] { return w.done == job; });
+  }
   const float lo = static_cast<float>(options_.min_range_m);
   const float hi = static_cast<float>(std::min(options_.max_range_m, 1e30));
   if (lo <= 0.0f && !std::isfinite(options_.max_range_m)) return;

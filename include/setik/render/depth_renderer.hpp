@@ -17,9 +17,16 @@
 // into 0 (label -1), as a real sensor reports invalid pixels.
 // No heap allocation per frame: all buffers are sized at construction; begin() clears only
 // the region touched by the previous frame.
+// Threads: with RenderOptions::threads = 2, draw()/drawPlane() only record the primitive
+// (up to max_primitives per frame; more throws setik::Error) and finish() rasterises the
+// frame with one persistent worker thread taking the lower half of the touched rows. The
+// result is bit-identical to the single-threaded one (each pixel sees the primitives in the
+// same order). depth()/labels() are valid after finish().
 #include <Eigen/Geometry>
 #include <limits>
+#include <memory>
 #include <span>
+#include <vector>
 
 #include "setik/perception/camera.hpp"
 #include "setik/render/image.hpp"
@@ -46,12 +53,17 @@ struct RenderOptions {
   double min_range_m = 0.0;                                      // sensor range applied by finish()
   double max_range_m = std::numeric_limits<double>::infinity();
   bool labels = true;                                            // maintain the label image
+  int threads = 1;                                               // 1 or 2 (see above)
+  int max_primitives = 1024;                                     // per frame, with threads = 2
 };
 
 class DepthRenderer {
  public:
   // Keeps its own copy of the camera model.
   explicit DepthRenderer(const CameraModel& camera, RenderOptions options = {});
+  ~DepthRenderer();
+  DepthRenderer(const DepthRenderer&) = delete;
+  DepthRenderer& operator=(const DepthRenderer&) = delete;
 
   // One-call rendering. Shapes' X_parent_shape is their pose in C (first form) or in a world
   // frame W with the camera pose X_CW given (second form). Ids as described above.
@@ -80,9 +92,14 @@ class DepthRenderer {
   static bool intersect(const Shape& shape, const Eigen::Vector3d& o_S, const Eigen::Vector3d& d_S,
                         double& t_in, double& t_out);
 
+  struct Primitive;
+  struct Worker;
+
  private:
   bool screenBounds(const Shape& shape, const Eigen::Isometry3d& X_CS, Rect& r) const;
   void grow(const Rect& r);
+  void rasterize(const Primitive& p, int v_begin, int v_end);  // rows [v_begin, v_end)
+  void rasterizeRows(int v_begin, int v_end);                  // all recorded primitives
 
   CameraModel camera_;
   RenderOptions options_;
@@ -90,6 +107,8 @@ class DepthRenderer {
   LabelImage labels_;
   Rect touched_{0, -1, 0, -1};
   Rect previous_{0, -1, 0, -1};
+  std::vector<Primitive> primitives_;  // recorded draws (threads = 2)
+  std::unique_ptr<Worker> worker_;
 };
 
 }  // namespace setik
