@@ -225,3 +225,29 @@ TEST(Activation, BoundedWarmStartIsStable) {
   }
   EXPECT_GT(checked, 200);
 }
+
+// Exhaustive mode above exhaustive_max_zone_tasks falls back to Bounded and says so.
+TEST(Activation, ExhaustiveFallsBackAboveItsLimit) {
+  Scenario s(ActivationMode::Exhaustive);
+  s.config.solver.exhaustive_max_zone_tasks = 2;
+  Controller ctl(s.model, s.config);
+  auto in = ctl.makeInput();
+  auto out = ctl.makeOutput();
+  std::mt19937 rng(8);
+  int fallbacks = 0, exhaustive = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    randomState(s, rng, in, ctl);
+    ASSERT_EQ(ctl.update(in, out), Status::Ok);
+    if (out.zone_tasks > 2) {
+      EXPECT_EQ(out.mode_used, ActivationMode::Bounded);
+      EXPECT_LE(out.hierarchy_solves, 2 * out.zone_tasks + 1);
+      ++fallbacks;
+    } else {
+      EXPECT_EQ(out.mode_used, ActivationMode::Exhaustive);
+      ++exhaustive;
+    }
+    EXPECT_TRUE(validByFd(s, ctl, in, out));
+  }
+  EXPECT_GT(fallbacks, 10);
+  EXPECT_GT(exhaustive, 10);
+}
