@@ -24,6 +24,7 @@ struct RunArgs {
   std::string out;
   bool no_plots = false;
   bool quiet = false;
+  int threads = 1;
 };
 
 void progressLine(double fraction, double sim_t, double duration, double wall_s, bool tty) {
@@ -51,6 +52,7 @@ void runScenario(const RunArgs& args) {
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto wall0 = std::chrono::steady_clock::now();
   sim::RunOptions options;
+  options.render_threads = args.threads;
   int last_reported = -100;
   if (!args.quiet)
     options.progress = [&](double f) {
@@ -110,6 +112,9 @@ void addRun(CLI::App& app) {
   cmd->add_option("--out", args->out, "output directory (created)")->required();
   cmd->add_flag("--no-plots", args->no_plots, "skip the matplotlib figures");
   cmd->add_flag("--quiet", args->quiet, "no progress output");
+  cmd->add_option("--threads", args->threads, "threads rendering each camera frame (1 or 2)")
+      ->check(CLI::Range(1, 2))
+      ->default_val(1);
   cmd->callback([args] { runScenario(*args); });
 }
 

@@ -32,12 +32,20 @@ DepthNoiseModel::DepthNoiseModel(DepthNoiseConfig config) : config_(config) {
 
 void DepthNoiseModel::apply(DepthImage& depth, std::uint64_t seed, std::uint64_t stream,
                             std::uint64_t frame) {
+  applyRows(depth, seed, stream, frame, 0, depth.height);
+  applyEdges(depth);
+}
+
+void DepthNoiseModel::applyRows(DepthImage& depth, std::uint64_t seed, std::uint64_t stream,
+                                std::uint64_t frame, int row_begin, int row_end) const {
   // Per-frame engine (std::mt19937_64 seeded from the run's seed, the camera and the frame);
   // it seeds a fast per-pixel splitmix64 stream. Each pixel's noise is the Irwin-Hall sum of
   // four 16-bit uniforms, scaled to unit variance: Gaussian to within 1% in the body of the
   // distribution, truncated at ±3.46 σ.
   std::mt19937_64 engine(mix(seed ^ mix(stream * 0x100000001b3ULL + frame)));
-  std::uint64_t state = engine();
+  const std::size_t first = static_cast<std::size_t>(row_begin) * static_cast<std::size_t>(depth.width);
+  const std::size_t last = static_cast<std::size_t>(row_end) * static_cast<std::size_t>(depth.width);
+  const std::uint64_t state = engine();  // pixel i draws splitmix64(state + (i+1)·γ)
   const auto zmin = static_cast<float>(config_.min_range_m);
   const auto zmax = static_cast<float>(config_.max_range_m);
   const bool noisy = config_.sigma_at_1m_m > 0.0;
@@ -49,8 +57,7 @@ void DepthNoiseModel::apply(DepthImage& depth, std::uint64_t seed, std::uint64_t
   // sum of 4 U(0,1) has mean 2 and variance 1/3.
   constexpr float kScale = 1.7320508f / 65536.0f;
   float* d = depth.data.data();
-  const std::size_t n = depth.data.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = first; i < last; ++i) {
     float z = d[i];
     // Out of the sensor's range: no return at all (checked before the noise, which grows
     // with z and would otherwise scatter far surfaces into the valid range).
@@ -59,8 +66,7 @@ void DepthNoiseModel::apply(DepthImage& depth, std::uint64_t seed, std::uint64_t
       continue;
     }
     if (noisy) {
-      state += 0x9e3779b97f4a7c15ULL;
-      std::uint64_t r = state;
+      std::uint64_t r = state + (i + 1) * 0x9e3779b97f4a7c15ULL;  // pixel i's own stream value
       r = (r ^ (r >> 30)) * 0xbf58476d1ce4e5b9ULL;
       r = (r ^ (r >> 27)) * 0x94d049bb133111ebULL;
       r ^= r >> 31;
@@ -72,6 +78,9 @@ void DepthNoiseModel::apply(DepthImage& depth, std::uint64_t seed, std::uint64_t
     if (q > 0.0f) z = static_cast<float>(static_cast<std::int64_t>(z * inv_q + 0.5f)) * q;
     d[i] = (z < zmin || z > zmax) ? 0.0f : z;
   }
+}
+
+void DepthNoiseModel::applyEdges(DepthImage& depth) {
   if (config_.edge_jump_invalid_m > 0.0) {
     scratch_ = depth;  // same size after the first frame: no reallocation
     const auto jump = static_cast<float>(config_.edge_jump_invalid_m);

@@ -145,7 +145,7 @@ struct SimulationRun::Impl {
     cams.resize(sc.cameras.size());
     for (std::size_t c = 0; c < sc.cameras.size(); ++c) {
       CameraRig& rig = cams[c];
-      rig.sim = std::make_unique<SimulatedDepthCamera>(sc.cameras[c], sc.seed, c);
+      rig.sim = std::make_unique<SimulatedDepthCamera>(sc.cameras[c], sc.seed, c, opt.render_threads);
       dopt.min_valid_depth_m = 0.0;
       dopt.max_valid_depth_m = sc.cameras[c].noise.max_range_m;
       rig.X_BC_used = applyCalibrationError(sc.cameras[c].X_BC, sc.faults.calibration);

@@ -35,6 +35,12 @@ class DepthNoiseModel {
   // In place: noise, quantization, range and edge rules on `depth` [m]. No allocation after
   // the first call for an image size.
   void apply(DepthImage& depth, std::uint64_t seed, std::uint64_t stream, std::uint64_t frame);
+  // Noise, quantization and range on rows [row_begin, row_end) only; the result of every pixel
+  // is the same as with apply() on the whole image (so halves may run in parallel threads).
+  // The edge rule is not applied (call applyEdges() on the whole image afterwards).
+  void applyRows(DepthImage& depth, std::uint64_t seed, std::uint64_t stream, std::uint64_t frame,
+                 int row_begin, int row_end) const;
+  void applyEdges(DepthImage& depth);
 
  private:
   DepthNoiseConfig config_;

@@ -40,6 +40,10 @@ struct RunHooks {
 };
 
 struct RunOptions {
+  // Threads per simulated camera frame (1 or 2: the image halves are rendered in parallel;
+  // see SimulatedDepthCamera). Deterministic either way. Sweeps running several runs at once
+  // keep 1; on a loaded machine 2 is slower (measured: README).
+  int render_threads = 1;
   bool record_log = true;            // keep the per-step log
   bool record_closest_frame = true;  // keep the filtered frame of the closest approach
   // Called now and then with the fraction done in [0, 1] (from the run's thread).
