@@ -38,8 +38,8 @@ namespace setik {
 struct UnknownSpaceOptions {
   double max_lost_fraction = 0.5;      // of the window's baseline-valid pixels; above → unknown
   int min_expected_pixels = 500;       // fewer baseline-valid pixels in the window: no judgement
-  int own_pixel_radius = 2;            // r: the (2r+1)² pixels around P's own pixel
-  double own_invalid_fraction = 0.5;   // of those; above → unknown
+  int own_pixel_radius = 4;            // r: the (2r+1)² pixels around P's own pixel
+  double own_invalid_fraction = 0.9;   // of those; above → unknown (a blocked camera: all)
   bool outside_view_is_unknown = false;  // a point no camera has in view
   // Throws setik::Error(source, "unknown_space.<field>", reason).
   void validate(const std::string& source = "UnknownSpaceOptions") const;

@@ -11,8 +11,8 @@
 //     jump_abs_rad: 0.01
 //     stop_on_unknown: true
 //     stop_inside_physical: true
-//     unknown_space: {max_lost_fraction: 0.5, min_expected_pixels: 500, own_pixel_radius: 2,
-//                     own_invalid_fraction: 0.5, outside_view_is_unknown: false}
+//     unknown_space: {max_lost_fraction: 0.5, min_expected_pixels: 500, own_pixel_radius: 4,
+//                     own_invalid_fraction: 0.9, outside_view_is_unknown: false}
 #include "setik/control/safety_supervisor.hpp"
 #include "setik/perception/unknown_space.hpp"
 
