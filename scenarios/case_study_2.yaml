@@ -34,7 +34,7 @@ controller:
           min: [-0.5, -0.5, 0.2]
           max: [0.5, 0.5, 0.9]
           safety_distance_m: 0.0    # the end effector is held at the wall planes themselves
-          epsilon_m: 0.05           # activation 5 cm inside the box
+          epsilon_m: 0.10           # activation 10 cm inside the box
           physical_distance_m: -0.02
           gain: 2.0
     - name: obstacle_avoidance
@@ -82,9 +82,10 @@ people:
       # 6-10 s: reaches toward the arm's hand and wrist (origins of joints 7 and 6, near
       # [0.11, -0.17, 0.51] and [0.01, -0.15, 0.51]) from -x ...
       - {t: 6, left_hand: rest, lean_deg: 0}
-      - {t: 10, left_hand: [-0.32, -0.2, 0.5], lean_deg: 20}
-      # ... 10-24 s: and pushes them slowly (2.9 cm/s) toward the wall x = +0.5.
-      - {t: 24, left_hand: [0.08, -0.22, 0.5], ease: linear}
+      - {t: 10, left_hand: [-0.42, -0.2, 0.5], lean_deg: 20}
+      # ... 10-24 s: and pushes them slowly (4.5 cm/s), stepping in a little, toward the wall
+      # x = +0.5: the end effector is pushed against it and the wall task holds it there.
+      - {t: 24, left_hand: [0.2, -0.22, 0.5], position: [-0.55, -0.12], ease: linear}
       - {t: 27, left_hand: rest, lean_deg: 5}
       # 28-40 s: reaches for the elbow (origin of joint 4, near [0.0, 0.12, 0.67]) and pushes.
       - {t: 28, left_hand: rest}
