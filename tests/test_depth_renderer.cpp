@@ -306,6 +306,15 @@ TEST(DepthRenderer, DistortedCameraRaysInvertProjection) {
       ++checked;
     }
   EXPECT_GT(checked, 24000 * 0.99);
+  // Analytic distortion Jacobian vs central differences (rational model with all terms).
+  const CameraModel rational(64, 48, 50, 50, 32, 24, {0.1, -0.25, 0.002, -0.003, 0.08, 0.05, -0.02, 0.01});
+  for (const Eigen::Vector2d xy : {Eigen::Vector2d(0.3, -0.2), Eigen::Vector2d(-0.5, 0.4), Eigen::Vector2d(0.01, 0.6)}) {
+    const double h = 1e-6;
+    Eigen::Matrix2d fd;
+    fd.col(0) = (rational.distortNormalized(xy + Eigen::Vector2d(h, 0)) - rational.distortNormalized(xy - Eigen::Vector2d(h, 0))) / (2 * h);
+    fd.col(1) = (rational.distortNormalized(xy + Eigen::Vector2d(0, h)) - rational.distortNormalized(xy - Eigen::Vector2d(0, h))) / (2 * h);
+    EXPECT_LT((rational.distortionJacobian(xy) - fd).norm(), 1e-8);
+  }
   DepthRenderer r(cam);
   std::vector<Plane> planes{Plane::fromPointNormal({0, 0, 2.0}, {0, 0, 1})};
   r.render({}, planes);

@@ -48,10 +48,19 @@ CameraModel::CameraModel(int width, int height, double fx, double fy, double cx,
   ray_y_.resize(count);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int v = 0; v < height_; ++v) {
+    Eigen::Vector2d previous(nan, nan);
     for (int u = 0; u < width_; ++u) {
       const Eigen::Vector2d xd((u - cx_) / fx_, (v - cy_) / fy_);
       Eigen::Vector2d xy = xd;
-      if (has_dist_ && !undistortNormalized(xd, xy)) xy = {nan, nan};
+      if (has_dist_) {
+        // Start from the left neighbour's solution shifted by the pixel step (few iterations);
+        // fall back to the distorted point itself.
+        bool ok = false;
+        if (!std::isnan(previous.x())) ok = undistortFrom(xd, previous + Eigen::Vector2d(1.0 / fx_, 0), xy);
+        if (!ok) ok = undistortFrom(xd, xd, xy);
+        if (!ok) xy = {nan, nan};
+      }
+      previous = xy;
       ray_x_[index(u, v)] = xy.x();
       ray_y_[index(u, v)] = xy.y();
     }
@@ -83,23 +92,40 @@ Eigen::Vector2d CameraModel::distortNormalized(const Eigen::Vector2d& xy) const 
           y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y};
 }
 
+Eigen::Matrix2d CameraModel::distortionJacobian(const Eigen::Vector2d& xy) const {
+  const double k1 = dist_[0], k2 = dist_[1], p1 = dist_[2], p2 = dist_[3], k3 = dist_[4],
+               k4 = dist_[5], k5 = dist_[6], k6 = dist_[7];
+  const double x = xy.x(), y = xy.y();
+  const double r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
+  const double num = 1 + k1 * r2 + k2 * r4 + k3 * r6, den = 1 + k4 * r2 + k5 * r4 + k6 * r6;
+  const double dnum = k1 + 2 * k2 * r2 + 3 * k3 * r4, dden = k4 + 2 * k5 * r2 + 3 * k6 * r4;  // d/d(r2)
+  const double radial = num / den, dradial = (dnum * den - num * dden) / (den * den);
+  // d(r2)/dx = 2x, d(r2)/dy = 2y.
+  Eigen::Matrix2d J;
+  J(0, 0) = radial + x * dradial * 2 * x + 2 * p1 * y + p2 * (2 * x + 4 * x);
+  J(0, 1) = x * dradial * 2 * y + 2 * p1 * x + p2 * 2 * y;
+  J(1, 0) = y * dradial * 2 * x + p1 * 2 * x + 2 * p2 * y;
+  J(1, 1) = radial + y * dradial * 2 * y + p1 * (2 * y + 4 * y) + 2 * p2 * x;
+  return J;
+}
+
 bool CameraModel::undistortNormalized(const Eigen::Vector2d& target, Eigen::Vector2d& xy) const {
+  return undistortFrom(target, target, xy);
+}
+
+bool CameraModel::undistortFrom(const Eigen::Vector2d& target, const Eigen::Vector2d& guess, Eigen::Vector2d& xy) const {
   if (!has_dist_) {
     xy = target;
     return true;
   }
-  Eigen::Vector2d x = target;
+  Eigen::Vector2d x = guess;
   for (int it = 0; it < 100; ++it) {
     const Eigen::Vector2d f = distortNormalized(x) - target;
     if (f.norm() < 1e-13) {
       xy = x;
       return true;
     }
-    // Jacobian by central differences (construction-time only).
-    const double h = 1e-7;
-    Eigen::Matrix2d J;
-    J.col(0) = (distortNormalized(x + Eigen::Vector2d(h, 0)) - distortNormalized(x - Eigen::Vector2d(h, 0))) / (2 * h);
-    J.col(1) = (distortNormalized(x + Eigen::Vector2d(0, h)) - distortNormalized(x - Eigen::Vector2d(0, h))) / (2 * h);
+    const Eigen::Matrix2d J = distortionJacobian(x);
     const double det = J.determinant();
     if (!std::isfinite(det) || std::abs(det) < 1e-9) return false;
     Eigen::Vector2d step = J.inverse() * f;

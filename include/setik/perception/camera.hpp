@@ -53,6 +53,10 @@ class CameraModel {
   Eigen::Vector2d distortNormalized(const Eigen::Vector2d& xy) const;
   // Inverse of distortNormalized (Newton); false when it does not converge.
   bool undistortNormalized(const Eigen::Vector2d& xy_distorted, Eigen::Vector2d& xy) const;
+  // Same from an initial guess.
+  bool undistortFrom(const Eigen::Vector2d& xy_distorted, const Eigen::Vector2d& guess, Eigen::Vector2d& xy) const;
+  // d distortNormalized / d xy (analytic).
+  Eigen::Matrix2d distortionJacobian(const Eigen::Vector2d& xy) const;
 
   // Conservative pixel bounds of every pixel whose ray (x, y) lies in the normalised
   // rectangle [x0, x1] × [y0, y1]: columns u0..u1, rows v0..v1 (inclusive). Returns false
