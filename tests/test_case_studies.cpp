@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -194,6 +195,7 @@ TEST(CaseStudy1Ablation, WithoutObstacleTasksTheArmComesCloserThanTheThreshold) 
     measured = std::min(measured, minFinite(r["cp_" + cp + "_distance_m"]));
     truth = std::min(truth, minFinite(r["cp_" + cp + "_true_distance_m"]));
   }
+  std::printf("ablation: min measured distance %.3f m, min true distance %.3f m\n", measured, truth);
   EXPECT_LT(measured, 0.35);
   EXPECT_LT(truth, 0.35);
   fs::remove_all(r.dir);
@@ -251,6 +253,11 @@ TEST_F(CaseStudy2, TheArmMovesAwayFromTheHand) {
   for (const auto& cp : kPoints)
     for (double a : (*run_)["task_obstacle_" + cp + "_active"]) active += a;
   EXPECT_GT(active, 100.0);
+  // The person pushes the end effector against a wall, whose task activates and holds it.
+  double wall_active = 0;
+  for (const char* w : {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"})
+    for (double a : (*run_)[std::string("task_wall_") + w + "_active"]) wall_active += a;
+  EXPECT_GT(wall_active, 10.0);
   const std::size_t last = x.size() - 1;
   EXPECT_LT(std::sqrt(std::pow(x[last] - x[0], 2) + std::pow(y[last] - y[0], 2) + std::pow(z[last] - z[0], 2)), 0.01);
 }
