@@ -323,6 +323,10 @@ struct SimulationRun::Impl {
     closest.fy = rig.sim->camera().fy();
     closest.cx = rig.sim->camera().cx();
     closest.cy = rig.sim->camera().cy();
+    closest.width = rig.sim->camera().width();
+    closest.height = rig.sim->camera().height();
+    closest.distortion = rig.sim->camera().distortion();
+    closest.results.assign(rig.result.begin(), rig.result.end());
     closest.names.clear();
     closest.point_px.clear();
     closest.closest_px.clear();

@@ -1,7 +1,7 @@
 #pragma once
-// The overlay figure (like the paper's Fig. 6): the self-filtered depth frame, the robot's
-// removed pixels shaded, each control point (light grey circle) joined to its closest
-// obstacle point (white circle) and labelled with the distance. Drawn with OpenCV.
+// The overlay figure of a run (like the paper's Fig. 6): the self-filtered depth frame of the
+// closest approach with each control point (light grey) joined to its closest obstacle point
+// (white) and labelled, drawn by setik::writeDistanceOverlay (perception).
 #include <string>
 
 #include "setik/sim/simulation_run.hpp"

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "setik/control/control_io.hpp"
+#include "setik/perception/depth_distance.hpp"
 #include "setik/render/image.hpp"
 #include "setik/sim/run_log.hpp"
 #include "setik/sim/run_summary.hpp"
@@ -62,7 +63,10 @@ struct ClosestFrame {
   std::vector<Eigen::Vector2d> point_px;  // control point pixel (NaN when not projecting)
   std::vector<Eigen::Vector2d> closest_px;  // closest obstacle pixel (NaN when not found)
   std::vector<double> distance_m;         // inf when not found
+  std::vector<PointDistance> results;     // that camera's perception results of the frame
+  int width = 0, height = 0;
   double fx = 0, fy = 0, cx = 0, cy = 0;
+  std::vector<double> distortion;
 };
 
 class SimulationRun {
