@@ -21,5 +21,6 @@ void addInspect(CLI::App& app);
 void addDistances(CLI::App& app);
 void addCalibrate(CLI::App& app);
 void addRun(CLI::App& app);
+void addSweep(CLI::App& app);
 
 }  // namespace setik::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   setik::cli::addDistances(app);
   setik::cli::addCalibrate(app);
   setik::cli::addRun(app);
+  setik::cli::addSweep(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -66,6 +66,7 @@ class Person {
   const std::string& name() const { return name_; }
   const PersonDimensions& dimensions() const { return dims_; }
   const PersonScript& script() const { return script_; }
+  double groundZ() const { return ground_z_m_; }  // [m] the plane it stands on
 
   // Pose at time t [s]: tracks sampled, hand targets resolved (rest points follow the body).
   PersonPose poseAt(double t_s) const;

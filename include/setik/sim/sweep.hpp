@@ -1,0 +1,88 @@
+#pragma once
+// Randomized closed-loop sweeps (issue 5): N variants of a scenario, run in a thread pool, each
+// with its own SimulationRun; deterministic per (seed, run index) whatever the thread count.
+//
+// A variant (makeVariant) changes, from the base scenario:
+//  * people: the timeline is time-warped, piecewise linearly between consecutive key times:
+//    the segments in which someone moves are all stretched by one factor, so that the
+//    script's fastest body part (feet centre or a hand, measured by sampling Person::poseAt)
+//    peaks at the variant's APPROACH SPEED v ~ U(min_speed_mps, max_speed_mps) and the other
+//    motions keep their speed ratios (every_motion_at_speed: each segment's own peak becomes
+//    v instead — slow pushes become fast ones); idle segments keep at most max_idle_s, the idle lead-in before the first motion becomes
+//    lead_s ~ U(lead_min_s, lead_max_s) (the runs focus on the approach); the path is rotated about the base z axis by ±path_rotation_deg and shifted by up to
+//    path_shift_m (positions, facing and reach targets alike);
+//  * targets: every waypoint / fixed goal coordinate jittered by ±target_jitter_m;
+//  * camera noise: σ at 1 m scaled by U(noise_scale_min, noise_scale_max);
+//  * seed: a hash of (seed, index) (camera noise, random faults);
+//  * duration: duration_s when > 0, else the warped timeline's end + 2 s (≤ the base's).
+// A run VIOLATES when any physical limit is crossed in any step (RunSummary::safety_violations:
+// joint limits, task limits such as walls, control points closer to a simulated solid than the
+// obstacle task's σ_m — true geometry, not perceived).
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "setik/sim/scenario.hpp"
+
+namespace setik::sim {
+
+struct SweepOptions {
+  int runs = 100;
+  std::uint64_t seed = 1;
+  double min_speed_mps = 0.1;
+  double max_speed_mps = 0.5;
+  double duration_s = 0.0;           // 0 = the warped timeline's end + 2 s
+  int threads = 2;
+  double lead_min_s = 1.0, lead_max_s = 3.0;
+  double max_idle_s = 2.0;
+  bool every_motion_at_speed = false;
+  double path_rotation_deg = 10.0;
+  double path_shift_m = 0.05;
+  double target_jitter_m = 0.05;
+  double noise_scale_min = 0.5, noise_scale_max = 2.0;
+  void validate() const;             // throws setik::Error("sweep", "--field", reason)
+};
+
+struct SweepRun {
+  int index = 0;
+  std::uint64_t seed = 0;
+  double speed_mps = 0.0;            // the approach speed (peak scripted body-part speed)
+  double duration_s = 0.0;
+  double min_distance_m = 0.0;       // perceived, min over control points (inf: never seen)
+  double min_true_distance_m = 0.0;  // truth, min over control points
+  double min_true_clearance_m = 0.0; // truth − σ_m, min over obstacle control points
+  long violation_steps = 0;          // steps with a physical limit crossed
+  long non_finite_commands = 0;
+  int stops = 0;                     // SafetySupervisor stops
+  double wall_time_s = 0.0;
+  std::string error;                 // non-empty: the run threw (counted as a violation)
+};
+
+struct SweepResult {
+  std::string scenario;
+  SweepOptions options;
+  int runs = 0;
+  int violations = 0;                // runs with any violation step (or an error)
+  int non_finite = 0;                // runs with any non-finite command
+  double min_distance_m = 0.0;       // perceived, over all runs and control points
+  double min_true_distance_m = 0.0;  // truth, over all runs and control points
+  double min_true_clearance_m = 0.0; // truth − σ_m, over all runs
+  double first_violation_speed_mps = 0.0;  // slowest violating run's speed (NaN: none)
+  double wall_time_s = 0.0;
+  std::vector<SweepRun> per_run;     // by index
+  std::string toJson() const;
+};
+
+// The variant of run `index` (pure function of base, options and index). Throws setik::Error
+// when the base scenario has no people (nothing to sweep).
+Scenario makeVariant(const Scenario& base, const SweepOptions& options, int index, double* speed_mps = nullptr);
+
+// Peak speed [m/s] of a person's scripted feet centre and hands over [0, t_end].
+double peakScriptSpeed(const Person& person, double t_end_s);
+
+// Runs every variant; `progress(done, total)` is called from worker threads (serialised).
+SweepResult runSweep(const Scenario& base, const SweepOptions& options,
+                     const std::function<void(int done, int total)>& progress = {});
+
+}  // namespace setik::sim

@@ -1,0 +1,277 @@
+#include "setik/sim/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <random>
+#include <thread>
+
+#include "setik/error.hpp"
+#include "setik/sim/simulation_run.hpp"
+
+namespace setik::sim {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+
+template <typename T, typename F>
+Track<T> remap(const Track<T>& tr, const std::function<double(double)>& warp, F value) {
+  std::vector<Key<T>> keys = tr.keys();
+  for (auto& k : keys) {
+    k.t_s = warp(k.t_s);
+    k.value = value(k.value);
+  }
+  return Track<T>(std::move(keys));
+}
+
+
+}  // namespace
+
+void SweepOptions::validate() const {
+  auto fail = [](const std::string& f, const std::string& r) { throw Error("sweep", f, r); };
+  if (runs < 1 || runs > 100000) fail("--runs", "must be within [1, 100000]");
+  if (!(min_speed_mps > 0 && max_speed_mps >= min_speed_mps && max_speed_mps < 20))
+    fail("--max-speed", "need 0 < min speed <= max speed < 20 m/s");
+  if (!(duration_s >= 0 && duration_s < 36000)) fail("--duration", "must be within [0, 36000) s (0 = automatic)");
+  if (threads < 1 || threads > 64) fail("--threads", "must be within [1, 64]");
+  if (!(lead_min_s >= 0 && lead_max_s >= lead_min_s)) fail("lead", "need 0 <= lead_min <= lead_max");
+  if (!(noise_scale_min >= 0 && noise_scale_max >= noise_scale_min)) fail("noise", "need 0 <= min <= max");
+}
+
+double peakScriptSpeed(const Person& person, double t_end_s) {
+  const double dt = 0.01;
+  PersonPose prev = person.poseAt(0.0);
+  double peak = 0.0;
+  for (double t = dt; t <= t_end_s + 1e-9; t += dt) {
+    const PersonPose p = person.poseAt(t);
+    peak = std::max({peak, (p.position_B - prev.position_B).norm() / dt,
+                     (p.p_left_hand_B - prev.p_left_hand_B).norm() / dt,
+                     (p.p_right_hand_B - prev.p_right_hand_B).norm() / dt});
+    prev = p;
+  }
+  return peak;
+}
+
+Scenario makeVariant(const Scenario& base, const SweepOptions& o, int index, double* speed_out) {
+  if (base.people.empty()) throw Error(base.source, "people", "a sweep varies the people: the scenario has none");
+  std::mt19937_64 rng(splitmix(splitmix(o.seed) ^ static_cast<std::uint64_t>(index)));
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto uniform = [&](double a, double b) { return a + (b - a) * u01(rng); };
+
+  Scenario sc = base;
+  sc.seed = splitmix(o.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 1);
+  const double speed = uniform(o.min_speed_mps, o.max_speed_mps);
+  const double lead = uniform(o.lead_min_s, o.lead_max_s);
+  const double theta = uniform(-o.path_rotation_deg, o.path_rotation_deg) * std::numbers::pi / 180.0;
+  const Eigen::Vector2d shift = Eigen::Vector2d(uniform(-1, 1), uniform(-1, 1)) * o.path_shift_m;
+  const double noise_scale = uniform(o.noise_scale_min, o.noise_scale_max);
+  if (speed_out) *speed_out = speed;
+
+  // Time warp, piecewise linear over the segments between consecutive key times (all tracks
+  // of all people): a segment in which someone moves is rescaled so that its peak body-part
+  // speed becomes `speed`; an idle segment keeps at most max_idle_s (the one before the first
+  // motion becomes the lead-in).
+  std::vector<double> keys{0.0};
+  for (const auto& p : base.people) {
+    const PersonScript& s = p.script();
+    auto addKeys = [&](const auto& tr) {
+      for (const auto& k : tr.keys()) keys.push_back(k.t_s);
+    };
+    addKeys(s.position_B);
+    addKeys(s.yaw_rad);
+    addKeys(s.lean_rad);
+    addKeys(s.left_hand);
+    addKeys(s.right_hand);
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  std::vector<double> v_segs;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    const double a = keys[i], b = keys[i + 1], dur = b - a;
+    double v_seg = 0.0;
+    for (const auto& p : base.people) {
+      constexpr int kSub = 40;
+      PersonPose prev = p.poseAt(a);
+      for (int j = 1; j <= kSub; ++j) {
+        const double t = a + dur * j / kSub;
+        const PersonPose q = p.poseAt(t);
+        const double h = dur / kSub;
+        v_seg = std::max({v_seg, (q.position_B - prev.position_B).norm() / h,
+                          (q.p_left_hand_B - prev.p_left_hand_B).norm() / h,
+                          (q.p_right_hand_B - prev.p_right_hand_B).norm() / h});
+        prev = q;
+      }
+    }
+    v_segs.push_back(v_seg);
+  }
+  const double v_base = v_segs.empty() ? 0.0 : *std::max_element(v_segs.begin(), v_segs.end());
+  std::vector<double> mapped{0.0};
+  bool moved = false;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    const double dur = keys[i + 1] - keys[i], v_seg = v_segs[i];
+    double dur_new;
+    if (v_seg > 1e-6) {  // uniform: the script's own speed ratios kept, its peak at `speed`
+      dur_new = dur * (o.every_motion_at_speed ? v_seg : v_base) / speed;
+      moved = true;
+    } else {
+      dur_new = moved ? std::min(dur, o.max_idle_s) : lead;
+    }
+    mapped.push_back(mapped.back() + dur_new);
+  }
+  if (!moved) throw Error(base.source, "people", "nobody moves: nothing to sweep");
+  const std::function<double(double)> warp = [keys, mapped](double t) {
+    if (t >= keys.back()) return mapped.back() + (t - keys.back());
+    const std::size_t i = static_cast<std::size_t>(std::upper_bound(keys.begin(), keys.end(), t) - keys.begin()) - 1;
+    const double f = (t - keys[i]) / (keys[i + 1] - keys[i]);
+    return mapped[i] + f * (mapped[i + 1] - mapped[i]);
+  };
+  const double t_end = keys.back();
+  const Eigen::Rotation2Dd R(theta);
+  sc.people.clear();
+  for (const auto& p : base.people) {
+    const PersonScript& s = p.script();
+    PersonScript w;
+    w.position_B = remap(s.position_B, warp, [&](const Eigen::Vector2d& x) { return Eigen::Vector2d(R * x + shift); });
+    w.yaw_rad = remap(s.yaw_rad, warp, [&](double y) { return y + theta; });
+    w.lean_rad = remap(s.lean_rad, warp, [](double l) { return l; });
+    auto hand = [&](const HandTarget& h) {
+      HandTarget out = h;
+      if (!h.rest) {
+        const Eigen::Vector2d xy = R * h.p_B.head<2>() + shift;
+        out.p_B = Eigen::Vector3d(xy.x(), xy.y(), h.p_B.z());
+      }
+      return out;
+    };
+    w.left_hand = remap(s.left_hand, warp, hand);
+    w.right_hand = remap(s.right_hand, warp, hand);
+    sc.people.emplace_back(p.name(), p.dimensions(), p.groundZ(), std::move(w));
+  }
+  // Goals.
+  auto jitter = [&](Eigen::Vector3d& v) {
+    for (int a = 0; a < 3; ++a) v[a] += uniform(-o.target_jitter_m, o.target_jitter_m);
+  };
+  for (auto& wp : sc.goal.waypoints_B) jitter(wp);
+  jitter(sc.goal.p_B_fixed);
+  for (auto& cam : sc.cameras) cam.noise.sigma_at_1m_m *= noise_scale;
+  sc.duration_s = o.duration_s > 0 ? o.duration_s : std::min(base.duration_s, warp(t_end) + 2.0);
+  return sc;
+}
+
+SweepResult runSweep(const Scenario& base, const SweepOptions& o,
+                     const std::function<void(int, int)>& progress) {
+  o.validate();
+  SweepResult res;
+  res.scenario = base.name;
+  res.options = o;
+  res.runs = o.runs;
+  res.per_run.resize(static_cast<std::size_t>(o.runs));
+  const auto wall0 = std::chrono::steady_clock::now();
+  std::atomic<int> next{0}, done{0};
+  std::mutex mu;
+  auto worker = [&]() {
+    for (int i = next++; i < o.runs; i = next++) {
+      SweepRun& r = res.per_run[static_cast<std::size_t>(i)];
+      r.index = i;
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        const Scenario sc = makeVariant(base, o, i, &r.speed_mps);
+        r.seed = sc.seed;
+        r.duration_s = sc.duration_s;
+        RunOptions ro;
+        ro.record_log = false;
+        ro.record_closest_frame = false;
+        ro.render_threads = 1;
+        SimulationRun run(sc, ro);
+        const RunSummary& s = run.run();
+        r.min_distance_m = kInf;
+        r.min_true_distance_m = kInf;
+        for (const auto& c : s.control_points) {
+          r.min_distance_m = std::min(r.min_distance_m, c.min_distance_m);
+          r.min_true_distance_m = std::min(r.min_true_distance_m, c.min_true_distance_m);
+        }
+        r.min_true_clearance_m = s.safety.min_true_clearance_m;
+        r.violation_steps = s.safety_violations;
+        r.non_finite_commands = s.non_finite_commands;
+        r.stops = s.safety.stops;
+      } catch (const std::exception& e) {
+        r.error = e.what();
+      }
+      r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const int d = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(mu);
+        progress(d, o.runs);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min(o.threads, o.runs); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  res.min_distance_m = res.min_true_distance_m = res.min_true_clearance_m = kInf;
+  res.first_violation_speed_mps = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& r : res.per_run) {
+    const bool violated = r.violation_steps > 0 || !r.error.empty();
+    if (violated) {
+      ++res.violations;
+      if (!(r.speed_mps >= res.first_violation_speed_mps)) res.first_violation_speed_mps = r.speed_mps;
+    }
+    if (r.non_finite_commands > 0) ++res.non_finite;
+    res.min_distance_m = std::min(res.min_distance_m, r.min_distance_m);
+    res.min_true_distance_m = std::min(res.min_true_distance_m, r.min_true_distance_m);
+    res.min_true_clearance_m = std::min(res.min_true_clearance_m, r.min_true_clearance_m);
+  }
+  return res;
+}
+
+std::string SweepResult::toJson() const {
+  using nlohmann::json;
+  auto num = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
+  json j;
+  j["scenario"] = scenario;
+  j["runs"] = runs;
+  j["violations"] = violations;
+  j["non_finite"] = non_finite;
+  j["min_distance_m"] = num(min_distance_m);
+  j["min_true_distance_m"] = num(min_true_distance_m);
+  j["min_true_clearance_m"] = num(min_true_clearance_m);
+  j["first_violation_speed_mps"] = num(first_violation_speed_mps);
+  j["wall_time_s"] = wall_time_s;
+  j["options"] = {{"seed", options.seed},
+                  {"min_speed_mps", options.min_speed_mps},
+                  {"max_speed_mps", options.max_speed_mps},
+                  {"duration_s", options.duration_s},
+                  {"threads", options.threads}};
+  j["per_run"] = json::array();
+  for (const auto& r : per_run)
+    j["per_run"].push_back({{"index", r.index},
+                            {"seed", r.seed},
+                            {"speed_mps", r.speed_mps},
+                            {"duration_s", r.duration_s},
+                            {"min_distance_m", num(r.min_distance_m)},
+                            {"min_true_distance_m", num(r.min_true_distance_m)},
+                            {"min_true_clearance_m", num(r.min_true_clearance_m)},
+                            {"violations", r.violation_steps},
+                            {"non_finite_commands", r.non_finite_commands},
+                            {"stops", r.stops},
+                            {"wall_time_s", r.wall_time_s},
+                            {"error", r.error.empty() ? json(nullptr) : json(r.error)}});
+  return j.dump(2);
+}
+
+}  // namespace setik::sim
