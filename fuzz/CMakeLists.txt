@@ -10,6 +10,7 @@ foreach(src ${SETIK_FUZZ_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE setik ${OpenCV_LIBS} yaml-cpp)
   target_include_directories(${name} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(${name} PRIVATE SETIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # scenario inputs: ../robots
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
