@@ -3,9 +3,9 @@
 // Gaussian noise whose standard deviation grows with distance, σ(z) = σ_1m · z^exponent
 // (1.5 mm at 1 m, quadratic, by default), millimetre quantization, and invalid pixels (0)
 // outside the sensor's range. Deterministic: frame k of a run with seed s always gets the
-// same noise (std::mt19937_64 seeded from s, the camera index and k, feeding a per-pixel
-// splitmix64 stream; the per-pixel noise is an Irwin-Hall approximation of a Gaussian,
-// truncated at ±3.46 σ).
+// same noise (std::mt19937_64 seeded from s, the camera index and k picks the frame's window
+// of a fixed table of 2^18 Gaussian samples — longer than a frame, so no pixel of a frame
+// shares a sample; for exponents other than 2 a counter-based Irwin-Hall approximation).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -44,6 +44,7 @@ class DepthNoiseModel {
 
  private:
   DepthNoiseConfig config_;
+  std::vector<float> normals_;  // 2^18 N(0,1) samples (quadratic noise fast path)
   DepthImage scratch_;
 };
 
