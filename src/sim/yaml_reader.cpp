@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 
 namespace setik::sim::detail {
 
@@ -49,9 +50,32 @@ void YamlReader::fail(const std::string& key, const std::string& reason) const {
 
 bool YamlReader::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
 
+namespace {
+// Levenshtein distance, for "did you mean" hints.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
 YAML::Node YamlReader::node(const std::string& key) {
   YAML::Node n = node_[key];
-  if (!n) fail(key, "missing (required)");
+  if (!n) {
+    for (auto it = node_.begin(); it != node_.end(); ++it)
+      if (it->first.IsScalar() && editDistance(it->first.Scalar(), key) <= 2)
+        fail(key, "missing (required); found the unknown key '" + it->first.Scalar() + "' — a typo?");
+    fail(key, "missing (required)");
+  }
   used_.insert(key);
   return n;
 }

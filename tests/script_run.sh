@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# setik run end to end on bad input: a missing file, a non-YAML file, a typo'd key and a missing
+# URDF each exit 2 with one "setik: error:" line naming the file and the key; --help lists run.
+# (The case studies themselves are checked by test_case_studies.)
+# Args: source_dir binary_dir setik_cli
+set -euo pipefail
+src=$1 cli=${3:-}
+if [[ -z "$cli" ]]; then echo "setik program not built: skipping"; exit 0; fi
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+expect_error() {  # expect_error NAME PATTERN -- args...
+  local name=$1 pattern=$2; shift 3
+  set +e
+  "$cli" "$@" > "$work/out" 2> "$work/err"
+  local rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || { cat "$work/err"; fail "$name: exit code $rc, expected 2"; }
+  [[ $(wc -l < "$work/err") -eq 1 ]] || { cat "$work/err"; fail "$name: expected one line on stderr"; }
+  grep -q "^setik: error: " "$work/err" || fail "$name: no 'setik: error:' prefix"
+  grep -q -- "$pattern" "$work/err" || { cat "$work/err"; fail "$name: message lacks '$pattern'"; }
+}
+
+expect_error missing "nope.yaml: file not found" -- run "$work/nope.yaml" --out "$work/o"
+printf '\x89PNG\r\n\x1a\n\0\0\0' > "$work/image.yaml"
+expect_error binary "image.yaml: is a binary file" -- run "$work/image.yaml" --out "$work/o"
+sed 's/^duration_s: 75/duratoin_s: 75/' "$src/scenarios/case_study_1.yaml" > "$work/typo.yaml"
+sed -i "s#\.\./robots/j2s7s300.urdf#$src/robots/j2s7s300.urdf#" "$work/typo.yaml"
+expect_error typo "typo.yaml: duration_s: missing (required); found the unknown key .duratoin_s." -- run "$work/typo.yaml" --out "$work/o"
+sed 's#urdf: \.\./robots/j2s7s300.urdf#urdf: robots/none.urdf#' "$src/scenarios/case_study_1.yaml" > "$work/nourdf.yaml"
+expect_error urdf "nourdf.yaml: robot.urdf: file not found" -- run "$work/nourdf.yaml" --out "$work/o"
+"$cli" --help | grep -q "run" || fail "--help does not list run"
+"$cli" run --help | grep -q -- "--out" || fail "run --help lacks --out"
+echo "script_run: ok"
