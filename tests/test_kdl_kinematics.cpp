@@ -39,6 +39,9 @@ struct ChainCase {
   std::string tip;   // empty: setik's default (the single leaf)
 };
 
+// Short names in test listings (gtest would otherwise print the struct's bytes).
+void PrintTo(const ChainCase& c, std::ostream* os) { *os << c.label; }
+
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;

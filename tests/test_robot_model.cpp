@@ -296,6 +296,8 @@ struct BadFile {
   std::vector<const char*> reason;  // every one must appear in the message
 };
 
+void PrintTo(const BadFile& b, std::ostream* os) { *os << b.file; }
+
 class BadUrdf : public testing::TestWithParam<BadFile> {};
 
 TEST_P(BadUrdf, GivesSetikErrorNamingFileAndReason) {
