@@ -270,3 +270,30 @@ TEST(SimulatedCamera, TwoThreadFramesMatchOneThreadFrames) {
   EXPECT_LT(differ, static_cast<int>(one.depth().data.size() / 1000));
   EXPECT_EQ(one.labels().data, two.labels().data);
 }
+
+TEST(DepthNoise, EdgeRuleInvalidatesTheFarSideOfASilhouette) {
+  DepthNoiseConfig cfg;
+  cfg.sigma_at_1m_m = 0.0;
+  cfg.edge_jump_invalid_m = 0.1;
+  DepthNoiseModel model(cfg);
+  DepthImage d(6, 1, 0.0f);
+  d.data = {1.0f, 1.0f, 1.0f, 3.0f, 3.0f, 3.0f};  // a near surface in front of a far one
+  model.apply(d, 1, 0, 0);
+  const std::vector<float> expected{1.0f, 1.0f, 1.0f, 0.0f, 3.0f, 3.0f};
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(d.data[i], expected[i], 1e-6) << i;
+}
+
+TEST(SimulationRun, SeveralCamerasAreFusedAndRunAtTheirOwnRates) {
+  Scenario s = loadScenario(std::string(SETIK_SOURCE_DIR) + "/scenarios/case_study_1.yaml");
+  s.duration_s = 1.0;
+  SimulatedCameraConfig second = s.cameras[0];
+  second.name = "second";
+  second.rate_hz = 15.0;
+  second.X_BC = lookAt({-1.5, 1.8, 1.2}, {0.0, 0.4, 0.5});
+  s.cameras.push_back(second);
+  SimulationRun run(s);
+  const RunSummary& summary = run.run();
+  EXPECT_EQ(summary.frames, 31 + 16);  // 30 Hz and 15 Hz over [0, 1] s, both ends included
+  EXPECT_DOUBLE_EQ(summary.perception_rate_hz, 30.0);
+  EXPECT_EQ(summary.safety_violations, 0);
+}
