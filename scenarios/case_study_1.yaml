@@ -34,7 +34,7 @@ controller:
           safety_distance_m: 0.35     # the paper's minimum distance
           epsilon_m: 0.05             # activation at 0.40 m
           physical_distance_m: 0.20   # counted as a safety violation below this
-          gain: 2.0
+          gain: 2.0                   # the arm runs into a standing person: convergence from above
     - name: end_effector
       tasks:
         - type: position

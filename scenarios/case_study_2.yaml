@@ -43,7 +43,8 @@ controller:
           safety_distance_m: 0.35
           epsilon_m: 0.05
           physical_distance_m: 0.20
-          gain: 6.0
+          gain: 6.0                 # an obstacle approaching at v is held about v/K short of 0.35 m
+                                    # (O is held between frames): 6/s keeps 4.5 cm/s pushes within 1 cm
     - name: end_effector
       tasks:
         - type: position
