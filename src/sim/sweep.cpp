@@ -174,6 +174,7 @@ Scenario makeVariant(const Scenario& base, const SweepOptions& o, int index, dou
 SweepResult runSweep(const Scenario& base, const SweepOptions& o,
                      const std::function<void(int, int)>& progress) {
   o.validate();
+  (void)makeVariant(base, o, 0);  // a base that cannot be varied is bad input, not N failed runs
   SweepResult res;
   res.scenario = base.name;
   res.options = o;
