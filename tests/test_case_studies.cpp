@@ -96,18 +96,8 @@ const std::vector<std::string> kPoints = {"j2s7s300_joint_4", "j2s7s300_joint_6"
 // The person of case study 1 is near from 33 s (starts stepping in) to 55.5 s (back out).
 constexpr double kNearFrom = 33.0, kNearTo = 55.5;
 
-class CaseStudy1 : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { run_ = new RunOutput(runScenario(kSource + "/scenarios/case_study_1.yaml", "1", true)); }
-  static void TearDownTestSuite() {
-    fs::remove_all(run_->dir);
-    delete run_;
-  }
-  static RunOutput* run_;
-};
-RunOutput* CaseStudy1::run_ = nullptr;
 
-TEST_F(CaseStudy1, RunsAndWritesEveryOutput) {
+void case1_RunsAndWritesEveryOutput(const RunOutput* run_) {
   ASSERT_EQ(run_->exit_code, 0);
   for (const char* f : {"log.csv", "summary.json", "position_error.png", "distances.png", "joints.png",
                         "end_effector.png", "closest_approach.png"})
@@ -127,7 +117,7 @@ TEST_F(CaseStudy1, RunsAndWritesEveryOutput) {
   }
 }
 
-TEST_F(CaseStudy1, WaypointsReachedWhileNobodyIsNear) {
+void case1_WaypointsReachedWhileNobodyIsNear(const RunOutput* run_) {
   const json& wps = run_->summary["waypoints"];
   ASSERT_GE(wps.size(), 5u);
   int checked = 0;
@@ -144,7 +134,7 @@ TEST_F(CaseStudy1, WaypointsReachedWhileNobodyIsNear) {
   EXPECT_GE(checked, 4);
 }
 
-TEST_F(CaseStudy1, PersonCloseStopsTheArmShortAndDistancesHold) {
+void case1_PersonCloseStopsTheArmShortAndDistancesHold(const RunOutput* run_) {
   // While the person stands close (after the arm has had 2 s to run into them), the end
   // effector stays short of its waypoint.
   const auto rows = rowsBetween(*run_, 38.0, 53.0);
@@ -161,7 +151,7 @@ TEST_F(CaseStudy1, PersonCloseStopsTheArmShortAndDistancesHold) {
   EXPECT_GT(active7, 0.5 * static_cast<double>(rows.size()));
 }
 
-TEST_F(CaseStudy1, Joint4LimitTaskActivatesAndJointsStayInsideLimits) {
+void case1_Joint4LimitTaskActivatesAndJointsStayInsideLimits(const RunOutput* run_) {
   double active = 0;
   for (double a : (*run_)["task_limit_j2s7s300_joint_4_active"]) active += a;
   EXPECT_GE(active, 1.0);
@@ -172,7 +162,7 @@ TEST_F(CaseStudy1, Joint4LimitTaskActivatesAndJointsStayInsideLimits) {
   }
 }
 
-TEST_F(CaseStudy1, NextWaypointReachedAfterThePersonLeaves) {
+void case1_NextWaypointReachedAfterThePersonLeaves(const RunOutput* run_) {
   bool found = false;
   for (const auto& w : run_->summary["waypoints"]) {
     const double started = w["started_at_s"].get<double>();
@@ -201,18 +191,8 @@ TEST(CaseStudy1Ablation, WithoutObstacleTasksTheArmComesCloserThanTheThreshold) 
   fs::remove_all(r.dir);
 }
 
-class CaseStudy2 : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { run_ = new RunOutput(runScenario(kSource + "/scenarios/case_study_2.yaml", "2", false)); }
-  static void TearDownTestSuite() {
-    fs::remove_all(run_->dir);
-    delete run_;
-  }
-  static RunOutput* run_;
-};
-RunOutput* CaseStudy2::run_ = nullptr;
 
-TEST_F(CaseStudy2, EndEffectorStaysInsideTheWallBox) {
+void case2_EndEffectorStaysInsideTheWallBox(const RunOutput* run_) {
   ASSERT_EQ(run_->exit_code, 0);
   ASSERT_EQ(run_->summary["walls"].size(), 6u);
   for (const auto& w : run_->summary["walls"]) EXPECT_GE(w["min_signed_distance_m"].get<double>(), -0.005) << w["name"];
@@ -225,7 +205,7 @@ TEST_F(CaseStudy2, EndEffectorStaysInsideTheWallBox) {
   }
 }
 
-TEST_F(CaseStudy2, DistancesStayAboveThresholdsAndJointsInsideLimits) {
+void case2_DistancesStayAboveThresholdsAndJointsInsideLimits(const RunOutput* run_) {
   for (const auto& cp : run_->summary["control_points"]) {
     const std::string name = cp["name"];
     const double threshold = cp["safety_threshold_m"].get<double>();
@@ -240,7 +220,7 @@ TEST_F(CaseStudy2, DistancesStayAboveThresholdsAndJointsInsideLimits) {
   EXPECT_EQ(run_->summary["safety_violations"].get<long>(), 0);
 }
 
-TEST_F(CaseStudy2, TheArmMovesAwayFromTheHand) {
+void case2_TheArmMovesAwayFromTheHand(const RunOutput* run_) {
   const auto& x = (*run_)["ee_x"];
   const auto& y = (*run_)["ee_y"];
   const auto& z = (*run_)["ee_z"];
@@ -260,6 +240,49 @@ TEST_F(CaseStudy2, TheArmMovesAwayFromTheHand) {
   EXPECT_GT(wall_active, 10.0);
   const std::size_t last = x.size() - 1;
   EXPECT_LT(std::sqrt(std::pow(x[last] - x[0], 2) + std::pow(y[last] - y[0], 2) + std::pow(z[last] - z[0], 2)), 0.01);
+}
+
+// One run per scenario (ctest runs every TEST in its own process), all checks on its outputs.
+TEST(CaseStudy1, AcceptanceFromTheOutputsOfSetikRun) {
+  const RunOutput run = runScenario(kSource + "/scenarios/case_study_1.yaml", "1", true);
+  {
+    SCOPED_TRACE("RunsAndWritesEveryOutput");
+    case1_RunsAndWritesEveryOutput(&run);
+  }
+  {
+    SCOPED_TRACE("WaypointsReachedWhileNobodyIsNear");
+    case1_WaypointsReachedWhileNobodyIsNear(&run);
+  }
+  {
+    SCOPED_TRACE("PersonCloseStopsTheArmShortAndDistancesHold");
+    case1_PersonCloseStopsTheArmShortAndDistancesHold(&run);
+  }
+  {
+    SCOPED_TRACE("Joint4LimitTaskActivatesAndJointsStayInsideLimits");
+    case1_Joint4LimitTaskActivatesAndJointsStayInsideLimits(&run);
+  }
+  {
+    SCOPED_TRACE("NextWaypointReachedAfterThePersonLeaves");
+    case1_NextWaypointReachedAfterThePersonLeaves(&run);
+  }
+  fs::remove_all(run.dir);
+}
+
+TEST(CaseStudy2, AcceptanceFromTheOutputsOfSetikRun) {
+  const RunOutput run = runScenario(kSource + "/scenarios/case_study_2.yaml", "2", false);
+  {
+    SCOPED_TRACE("EndEffectorStaysInsideTheWallBox");
+    case2_EndEffectorStaysInsideTheWallBox(&run);
+  }
+  {
+    SCOPED_TRACE("DistancesStayAboveThresholdsAndJointsInsideLimits");
+    case2_DistancesStayAboveThresholdsAndJointsInsideLimits(&run);
+  }
+  {
+    SCOPED_TRACE("TheArmMovesAwayFromTheHand");
+    case2_TheArmMovesAwayFromTheHand(&run);
+  }
+  fs::remove_all(run.dir);
 }
 
 }  // namespace
