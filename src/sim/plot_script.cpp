@@ -24,20 +24,21 @@ std::string findPlotScript() {
     if (ok(env)) return env;
     throw Error("SETIK_PLOT_SCRIPT", "", std::string("no such file: ") + env);
   }
-  // Source tree: this file is src/sim/plot_script.cpp.
-  const fs::path here = fs::path(__FILE__);
-  if (here.is_absolute()) {
-    const fs::path p = here.parent_path().parent_path().parent_path() / "python" / "plot_run.py";
-    if (ok(p)) return p.string();
-  }
-#ifdef SETIK_DATA_DIR
-  if (const fs::path p = fs::path(SETIK_DATA_DIR) / "python" / "plot_run.py"; ok(p)) return p.string();
-#endif
+  // An installed program: <prefix>/bin/setik -> <prefix>/share/setik/python/plot_run.py.
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
     if (const fs::path p = exe.parent_path().parent_path() / "share" / "setik" / "python" / "plot_run.py"; ok(p))
       return p.string();
+  }
+#ifdef SETIK_DATA_DIR
+  if (const fs::path p = fs::path(SETIK_DATA_DIR) / "python" / "plot_run.py"; ok(p)) return p.string();
+#endif
+  // A build from source: this file is <source>/src/sim/plot_script.cpp.
+  const fs::path here = fs::path(__FILE__);
+  if (here.is_absolute()) {
+    const fs::path p = here.parent_path().parent_path().parent_path() / "python" / "plot_run.py";
+    if (ok(p)) return p.string();
   }
   std::string list;
   for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t.string();

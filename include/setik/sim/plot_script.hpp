@@ -4,9 +4,10 @@
 
 namespace setik::sim {
 
-// Path of plot_run.py: $SETIK_PLOT_SCRIPT if set; else the source tree's python/ (a build
-// from source); else the installed share/setik/python/ (configured prefix, then relative to
-// the running executable). Throws setik::Error listing the places tried.
+// Path of plot_run.py: $SETIK_PLOT_SCRIPT if set; else the installed share/setik/python/
+// (relative to the running executable, then the configured install prefix); else the source
+// tree's python/ (a program run from its build directory). Throws setik::Error listing the
+// places tried.
 std::string findPlotScript();
 
 // Run `/usr/bin/python3 script run_dir` (the script reads run_dir/log.csv and summary.json and
