@@ -30,6 +30,22 @@ sed -i "s#\.\./robots/j2s7s300.urdf#$src/robots/j2s7s300.urdf#" "$work/typo.yaml
 expect_error typo "typo.yaml: duration_s: missing (required); found the unknown key .duratoin_s." -- run "$work/typo.yaml" --out "$work/o"
 sed 's#urdf: \.\./robots/j2s7s300.urdf#urdf: robots/none.urdf#' "$src/scenarios/case_study_1.yaml" > "$work/nourdf.yaml"
 expect_error urdf "nourdf.yaml: robot.urdf: file not found" -- run "$work/nourdf.yaml" --out "$work/o"
+# Plotting without matplotlib: the script says so (exit 3) and setik run turns that into one line,
+# exit 1, with log.csv and summary.json still written.
+sed -e 's/^duration_s: 75/duration_s: 0.5/' -e "s#\.\./robots/j2s7s300.urdf#$src/robots/j2s7s300.urdf#" \
+  "$src/scenarios/case_study_1.yaml" > "$work/short.yaml"
+set +e
+/usr/bin/python3 -S "$src/python/plot_run.py" "$work" 2> "$work/err"; rc=$?
+set -e
+[[ $rc -eq 3 ]] || fail "plot_run.py without matplotlib: exit $rc, expected 3"
+grep -q "needs matplotlib" "$work/err" || fail "plot_run.py: no clear message"
+printf 'import sys\nsys.stderr.write("no matplotlib\\n")\nsys.exit(3)\n' > "$work/fake_plot.py"
+set +e
+SETIK_PLOT_SCRIPT="$work/fake_plot.py" "$cli" run "$work/short.yaml" --out "$work/short" --quiet > /dev/null 2> "$work/err"; rc=$?
+set -e
+[[ $rc -eq 1 ]] || { cat "$work/err"; fail "run with a failing plot: exit $rc, expected 1"; }
+grep -q "setik: error: plotting needs matplotlib" "$work/err" || { cat "$work/err"; fail "no matplotlib message"; }
+[[ -s "$work/short/log.csv" && -s "$work/short/summary.json" ]] || fail "log/summary not written"
 "$cli" --help | grep -q "run" || fail "--help does not list run"
 "$cli" run --help | grep -q -- "--out" || fail "run --help lacks --out"
 echo "script_run: ok"
