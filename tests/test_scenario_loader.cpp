@@ -218,3 +218,17 @@ TEST(ScenarioLoader, CameraInfoAndExtrinsicsFilesRelativeToTheScenario) {
   EXPECT_DOUBLE_EQ(s.cameras[0].rate_hz, 15.0);
   EXPECT_TRUE(s.cameras[0].X_BC.translation().isApprox(Eigen::Vector3d(2, 0, 1)));
 }
+
+TEST(ScenarioLoader, WalksAtTheGivenSpeedAndLaterKeysMustFollowTheWalk) {
+  TempDir dir;
+  const std::string walk = replace(minimal(), "      - {t: 2, position: [1.0, 0]}\n",
+                                   "      - {t: 2, walk: {path: [[1.5, 1.0], [0.5, 1.0]], speed_mps: 0.5}}\n");
+  const Scenario s = loadScenario(dir.write("walk.yaml", walk));
+  const Person& p = s.people.at(0);
+  EXPECT_NEAR((p.poseAt(1.0).position_B - Eigen::Vector2d(1.5, 0.0)).norm(), 0.0, 1e-12);  // waits
+  EXPECT_NEAR((p.poseAt(3.0).position_B - Eigen::Vector2d(1.5, 0.5)).norm(), 0.0, 1e-12);  // 0.5 m/s
+  EXPECT_NEAR((p.poseAt(5.0).position_B - Eigen::Vector2d(1.0, 1.0)).norm(), 0.0, 1e-12);  // 2nd leg
+  EXPECT_NEAR((p.poseAt(9.0).position_B - Eigen::Vector2d(0.5, 1.0)).norm(), 0.0, 1e-12);  // ends at 6 s
+  EXPECT_THAT(errorOf(dir, walk + "      - {t: 5, position: [0, 0]}\n"),
+              HasSubstr("people[0].timeline[2].t: keyframes must be in time order"));
+}
