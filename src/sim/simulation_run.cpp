@@ -199,6 +199,12 @@ struct SimulationRun::Impl {
     log = RunLog(std::move(cols));
     if (opt.record_log) log.reserveRows(static_cast<std::size_t>(total_steps) + 1);
     solver_us.reserve(static_cast<std::size_t>(total_steps) + 1);
+    {
+      std::size_t frames = 0;  // every camera's frames over the run: no reallocation in the loop
+      for (const auto& cam : sc.cameras) frames += static_cast<std::size_t>(sc.duration_s * cam.rate_hz) + 2;
+      render_ms.reserve(frames);
+      perception_ms.reserve(frames);
+    }
 
     // Summary skeleton.
     summary.scenario = sc.name;
