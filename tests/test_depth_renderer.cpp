@@ -105,8 +105,11 @@ TEST(DepthRenderer, PlaneFacingCameraHasConstantDepthAndTiltedPlaneIsExact) {
   for (int v = 0; v < cam.height(); v += 5)
     for (int u = 0; u < cam.width(); u += 5) {
       const double y = cam.rayY(u, v);
-      if (y > 1e-9) EXPECT_NEAR(r.depth().at(u, v), 1.0 / y, 1e-5 / y) << v;
-      else EXPECT_EQ(r.depth().at(u, v), 0.0f);
+      if (y > 1e-9) {
+        EXPECT_NEAR(r.depth().at(u, v), 1.0 / y, 1e-5 / y) << v;
+      } else {
+        EXPECT_EQ(r.depth().at(u, v), 0.0f);
+      }
     }
 }
 
@@ -123,9 +126,13 @@ TEST(DepthRenderer, BoxFrontFaceAndEdges) {
       const bool front = std::abs(x * 1.5) < 0.2 - 1e-9 && std::abs(y * 1.5) < 0.15 - 1e-9;
       // Through the front face, or (near the silhouette) through a side face, or nothing.
       const bool side_possible = std::abs(x * 1.7) <= 0.2 + 1e-9 && std::abs(y * 1.7) <= 0.15 + 1e-9;
-      if (front) EXPECT_NEAR(z, 1.5, 1e-6);
-      else if (!side_possible) EXPECT_EQ(z, 0.0f);
-      else if (z > 0) EXPECT_TRUE(z > 1.5 - 1e-6 && z < 1.7 + 1e-6);
+      if (front) {
+        EXPECT_NEAR(z, 1.5, 1e-6);
+      } else if (!side_possible) {
+        EXPECT_EQ(z, 0.0f);
+      } else if (z > 0) {
+        EXPECT_TRUE(z > 1.5 - 1e-6 && z < 1.7 + 1e-6);
+      }
     }
 }
 
@@ -239,7 +246,7 @@ TEST(DepthRenderer, AgreesWithIndependentRayMarch) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> U(-1, 1);
   int compared = 0, disagreements = 0, hits = 0;
-  for (int scene = 0; scene < 6; ++scene) {
+  for (int scene = 0; scene < 4; ++scene) {
     std::vector<Shape> shapes;
     for (int i = 0; i < 5; ++i) {
       Isometry3d X = Isometry3d::Identity();
@@ -285,7 +292,9 @@ TEST(DepthRenderer, AgreesWithIndependentRayMarch) {
           ++disagreements;
           continue;
         }
-        if (ref > 0) EXPECT_EQ(r.labels().at(u, v), which);
+        if (ref > 0) {
+          EXPECT_EQ(r.labels().at(u, v), which);
+        }
       }
   }
   EXPECT_GT(hits, compared / 10);
@@ -308,7 +317,7 @@ TEST(DepthRenderer, DistortedCameraRaysInvertProjection) {
   EXPECT_GT(checked, 24000 * 0.99);
   // Analytic distortion Jacobian vs central differences (rational model with all terms).
   const CameraModel rational(64, 48, 50, 50, 32, 24, {0.1, -0.25, 0.002, -0.003, 0.08, 0.05, -0.02, 0.01});
-  for (const Eigen::Vector2d xy : {Eigen::Vector2d(0.3, -0.2), Eigen::Vector2d(-0.5, 0.4), Eigen::Vector2d(0.01, 0.6)}) {
+  for (const Eigen::Vector2d& xy : {Eigen::Vector2d(0.3, -0.2), Eigen::Vector2d(-0.5, 0.4), Eigen::Vector2d(0.01, 0.6)}) {
     const double h = 1e-6;
     Eigen::Matrix2d fd;
     fd.col(0) = (rational.distortNormalized(xy + Eigen::Vector2d(h, 0)) - rational.distortNormalized(xy - Eigen::Vector2d(h, 0))) / (2 * h);

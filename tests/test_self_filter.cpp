@@ -155,9 +155,15 @@ TEST(SelfFilter, RemovesRobotKeepsObstaclesAcrossPoses) {
     // Mask = removed pixels plus invalid pixels under the robot; never set outside the robot's
     // virtual silhouette.
     for (std::size_t i = 0; i < out.size(); ++i) {
-      if (f.depth.data[i] > 0 && out.data[i] == 0.0f) ASSERT_EQ(mask.data[i], 255);
-      if (mask.data[i]) ASSERT_GT(filter.virtualDepth().data[i], 0.0f);
-      if (out.data[i] != 0.0f) ASSERT_EQ(out.data[i], f.depth.data[i]);
+      if (f.depth.data[i] > 0 && out.data[i] == 0.0f) {
+        ASSERT_EQ(mask.data[i], 255);
+      }
+      if (mask.data[i]) {
+        ASSERT_GT(filter.virtualDepth().data[i], 0.0f);
+      }
+      if (out.data[i] != 0.0f) {
+        ASSERT_EQ(out.data[i], f.depth.data[i]);
+      }
     }
     EXPECT_GT(c.robot, 500) << "pose " << k;
     total.robot += c.robot, total.robot_removed += c.robot_removed;
