@@ -43,9 +43,16 @@ void Kinematics::update(const Eigen::Ref<const Eigen::VectorXd>& q) {
   }
 }
 
+int Kinematics::lastJointMoving(int link) const {
+  if (link < 0 || link >= model_->numLinks())
+    throw Error("Kinematics", "link", "index " + std::to_string(link) + " is outside the chain's " +
+                                          std::to_string(model_->numLinks()) + " links");
+  return last_joint_of_link_[static_cast<std::size_t>(link)];
+}
+
 void Kinematics::positionJacobian(int link, const Eigen::Vector3d& p_B,
                                   Eigen::Ref<Eigen::Matrix3Xd> Jp) const {
-  const int last = last_joint_of_link_.at(static_cast<std::size_t>(link));
+  const int last = lastJointMoving(link);
   const auto& joints = model_->joints();
   for (int j = 0; j < q_.size(); ++j) {
     if (j > last) {
@@ -59,7 +66,7 @@ void Kinematics::positionJacobian(int link, const Eigen::Vector3d& p_B,
 }
 
 void Kinematics::pointJacobian(int link, const Eigen::Vector3d& p_B, Eigen::Ref<Jacobian> J) const {
-  const int last = last_joint_of_link_.at(static_cast<std::size_t>(link));
+  const int last = lastJointMoving(link);
   const auto& joints = model_->joints();
   for (int j = 0; j < q_.size(); ++j) {
     if (j > last) {

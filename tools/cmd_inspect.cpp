@@ -1,6 +1,7 @@
 // setik inspect URDF --q ... : kinematics of a chain as one JSON object.
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -20,14 +21,15 @@ nlohmann::json toJson(const Eigen::Matrix3d& R) {
 nlohmann::json limitJson(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 struct InspectOptions {
-  std::string urdf, q, base, tip;
+  std::string urdf, base, tip;
+  std::optional<std::string> q;
 };
 
 void runInspect(const InspectOptions& o) {
   auto model = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(o.urdf, o.base, o.tip));
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model->dof());
-  if (!o.q.empty()) {
-    q = parseVector(o.q, "--q");
+  if (o.q) {
+    q = parseVector(*o.q, "--q");
     if (q.size() != model->dof())
       throw Error("", "--q", "got " + std::to_string(q.size()) + " values, the chain from '" +
                                 model->baseLink() + "' to '" + model->tipLink() + "' has " +

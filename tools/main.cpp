@@ -15,9 +15,16 @@ int main(int argc, char** argv) {
   setik::cli::addSweep(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : setik::cli::kExitBadInput;
+    // One line on stderr, like every other bad input; --help lists the options.
+    std::cerr << "setik: error: " << e.what() << " (see --help)\n";
+    return setik::cli::kExitBadInput;
   } catch (const setik::Error& e) {
     std::cerr << "setik: error: " << e.what() << "\n";
     return setik::cli::kExitBadInput;

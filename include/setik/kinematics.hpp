@@ -41,6 +41,8 @@ class Kinematics {
   void positionJacobian(int link, const Eigen::Vector3d& p_B, Eigen::Ref<Eigen::Matrix3Xd> Jp) const;
 
  private:
+  int lastJointMoving(int link) const;  // throws setik::Error for an index off the chain
+
   RobotModelPtr model_;
   Eigen::VectorXd q_;
   std::vector<Eigen::Isometry3d> X_B_link_;
