@@ -257,17 +257,11 @@ TEST(SimulatedCamera, TwoThreadFramesMatchOneThreadFrames) {
                             Shape::capsule(0.1, 0.5, Eigen::Isometry3d(Eigen::Translation3d(0.3, 0.4, 0.8))),
                             Shape::box({0.4, 0.3, 0.2}, Eigen::Isometry3d(Eigen::Translation3d(-0.3, -0.4, 0.2)))};
   const std::vector<Plane> planes{Plane::fromPointNormal({0, 0, -0.5}, {0, 0, 1})};
-  one.capture(shapes, planes, 3);
-  two.capture(shapes, planes, 3);
-  int differ = 0;
-  for (std::size_t i = 0; i < one.depth().data.size(); ++i) {
-    const float a = one.depth().data[i], b = two.depth().data[i];
-    if (a != b) {
-      ++differ;
-      EXPECT_NEAR(a, b, 1.001e-3);  // at most one quantization step, from ray rounding
-    }
+  for (std::uint64_t frame : {3u, 4u}) {  // twice: the worker thread persists between frames
+    one.capture(shapes, planes, frame);
+    two.capture(shapes, planes, frame);
+    EXPECT_EQ(one.depth().data, two.depth().data);  // bit-identical, noise included
   }
-  EXPECT_LT(differ, static_cast<int>(one.depth().data.size() / 1000));
   EXPECT_EQ(one.labels().data, two.labels().data);
 }
 

@@ -1,8 +1,6 @@
 #include "setik/sim/simulated_camera.hpp"
 
 #include <cmath>
-#include <cstring>
-#include <thread>
 
 #include "setik/error.hpp"
 
@@ -42,66 +40,16 @@ SimulatedDepthCamera::SimulatedDepthCamera(SimulatedCameraConfig config, std::ui
                                           config_.cx, config_.cy, config_.distortion, config_.name);
   RenderOptions options;
   options.near_clip_m = 0.05;
-  if (threads == 1 || config_.height < 2) {
-    renderer_ = std::make_unique<DepthRenderer>(*camera_, options);
-  } else {
-    // Pixel (u, v) of the lower half's camera (cy − h0) has exactly the ray of pixel (u, v + h0).
-    split_row_ = config_.height / 2;
-    const int heights[2] = {split_row_, config_.height - split_row_};
-    const double cys[2] = {config_.cy, config_.cy - split_row_};
-    for (int h = 0; h < 2; ++h) {
-      half_camera_[h] = std::make_unique<CameraModel>(config_.width, heights[h], config_.fx, config_.fy,
-                                                      config_.cx, cys[h], config_.distortion, config_.name);
-      half_renderer_[h] = std::make_unique<DepthRenderer>(*half_camera_[h], options);
-    }
-  }
+  options.threads = threads;  // the renderer's own 2-thread row split: bit-identical frames
+  renderer_ = std::make_unique<DepthRenderer>(*camera_, options);
   depth_.resize(config_.width, config_.height, 0.0f);
 }
 
 void SimulatedDepthCamera::capture(std::span<const Shape> shapes_B, std::span<const Plane> planes_B,
                                    std::uint64_t frame) {
-  const Eigen::Isometry3d X_CB = config_.X_BC.inverse();
-  assembled_ = false;
-  if (renderer_) {
-    renderer_->render(shapes_B, planes_B, X_CB);
-    depth_.data = renderer_->depth().data;  // same size every frame: no reallocation
-    noise_.apply(depth_, seed_, stream_, frame);
-    return;
-  }
-  auto half = [&](int h) {
-    half_renderer_[h]->render(shapes_B, planes_B, X_CB);
-    const DepthImage& d = half_renderer_[h]->depth();
-    std::memcpy(depth_.data.data() + static_cast<std::size_t>(h ? split_row_ : 0) * depth_.width, d.data.data(),
-                d.data.size() * sizeof(float));
-    noise_.applyRows(depth_, seed_, stream_, frame, h ? split_row_ : 0, h ? depth_.height : split_row_);
-  };
-  std::thread lower(half, 1);
-  half(0);
-  lower.join();
-  noise_.applyEdges(depth_);
-}
-
-const DepthImage& SimulatedDepthCamera::idealDepth() const {
-  if (renderer_) return renderer_->depth();
-  labels();
-  return ideal_;
-}
-
-const LabelImage& SimulatedDepthCamera::labels() const {
-  if (renderer_) return renderer_->labels();
-  if (!assembled_) {
-    ideal_.resize(config_.width, config_.height);
-    labels_.resize(config_.width, config_.height);
-    for (int h = 0; h < 2; ++h) {
-      const std::size_t offset = static_cast<std::size_t>(h ? split_row_ : 0) * config_.width;
-      const auto& d = half_renderer_[h]->depth().data;
-      const auto& l = half_renderer_[h]->labels().data;
-      std::copy(d.begin(), d.end(), ideal_.data.begin() + static_cast<std::ptrdiff_t>(offset));
-      std::copy(l.begin(), l.end(), labels_.data.begin() + static_cast<std::ptrdiff_t>(offset));
-    }
-    assembled_ = true;
-  }
-  return labels_;
+  renderer_->render(shapes_B, planes_B, config_.X_BC.inverse());
+  depth_.data = renderer_->depth().data;  // same size every frame: no reallocation
+  noise_.apply(depth_, seed_, stream_, frame);
 }
 
 }  // namespace setik::sim

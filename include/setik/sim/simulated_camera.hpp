@@ -36,10 +36,8 @@ Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye_B, const Eigen::Vector3d& ta
 
 class SimulatedDepthCamera {
  public:
-  // threads = 2 renders the top and bottom halves of the image in two threads (each with its
-  // own renderer on a half-height camera model (cy shifted) whose rays equal the full
-  // camera's up to floating-point rounding; frames match threads = 1 except for rare
-  // millimetre-quantization ties).
+  // threads = 2 renders each frame with the renderer's 2-thread row split
+  // (RenderOptions::threads); frames are bit-identical to threads = 1.
   SimulatedDepthCamera(SimulatedCameraConfig config, std::uint64_t seed, std::uint64_t stream,
                        int threads = 1);
   SimulatedDepthCamera(const SimulatedDepthCamera&) = delete;
@@ -55,22 +53,16 @@ class SimulatedDepthCamera {
   // The last frame: noisy, quantized depth [m] (0 = invalid) and the ideal render's labels
   // (index into shapes_B, planes after them, -1 = nothing).
   const DepthImage& depth() const { return depth_; }
-  const LabelImage& labels() const;
-  const DepthImage& idealDepth() const;
+  const LabelImage& labels() const { return renderer_->labels(); }
+  const DepthImage& idealDepth() const { return renderer_->depth(); }
 
  private:
   SimulatedCameraConfig config_;
   std::uint64_t seed_, stream_;
   std::unique_ptr<CameraModel> camera_;
-  std::unique_ptr<DepthRenderer> renderer_;          // whole image (threads = 1)
-  std::unique_ptr<CameraModel> half_camera_[2];      // threads = 2: rows [0, h0) and [h0, H)
-  std::unique_ptr<DepthRenderer> half_renderer_[2];
-  int split_row_ = 0;
+  std::unique_ptr<DepthRenderer> renderer_;
   DepthNoiseModel noise_;
   DepthImage depth_;
-  mutable DepthImage ideal_;   // assembled on demand from the halves
-  mutable LabelImage labels_;
-  mutable bool assembled_ = false;
 };
 
 }  // namespace setik::sim
