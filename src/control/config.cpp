@@ -3,18 +3,12 @@
 #include <cmath>
 #include <set>
 
+#include "overloaded.hpp"
 #include "setik/error.hpp"
 
 namespace setik {
 
-namespace {
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
-}  // namespace
+using detail::Overloaded;
 
 const char* taskTypeName(const TaskConfig& task) {
   return std::visit(Overloaded{[](const PositionTaskConfig&) { return "position"; },

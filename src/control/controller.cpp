@@ -3,17 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "overloaded.hpp"
 #include "setik/error.hpp"
 
 namespace setik {
 
 namespace {
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
+using detail::Overloaded;
 
 std::unique_ptr<Task> makeTask(const TaskConfig& config, const RobotModelPtr& model,
                                const std::vector<ControlPoint>& points) {
