@@ -198,6 +198,20 @@ std::vector<TimeWindow> readWindows(YamlReader& r, const std::string& key) {
   for (std::size_t i = 0; i < items.size(); ++i) out.push_back(readWindow(items[i], r.file(), r.itemPath(key, i)));
   return out;
 }
+// A list of items under `key`, each with a time window `t: [t0, t1]` and its own keys.
+template <class Item, class Fill>
+void readTimedItems(YamlReader& r, const std::string& key, std::vector<Item>& out, Fill fill) {
+  if (!r.has(key)) return;
+  const auto items = r.sequence(key);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    YamlReader b(items[i], r.file(), r.itemPath(key, i));
+    Item item;
+    item.when = readWindow(b.node("t"), r.file(), b.keyPath("t"));
+    fill(b, item);
+    b.finish();
+    out.push_back(item);
+  }
+}
 }  // namespace
 
 FaultSpec readFaultSpec(YamlReader r) {
@@ -210,44 +224,20 @@ FaultSpec readFaultSpec(YamlReader r) {
     d.finish();
   }
   if (r.has("stall_camera")) f.stall_windows = readWindows(r, "stall_camera");
-  if (r.has("noise_bursts")) {
-    const auto items = r.sequence("noise_bursts");
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      YamlReader b(items[i], r.file(), r.itemPath("noise_bursts", i));
-      NoiseBurst nb;
-      nb.when = readWindow(b.node("t"), r.file(), b.keyPath("t"));
-      nb.sigma_m = b.number("sigma_m", nb.sigma_m);
-      nb.invalid_fraction = b.number("invalid_fraction", nb.invalid_fraction);
-      b.finish();
-      f.noise_bursts.push_back(nb);
-    }
-  }
-  if (r.has("block_camera")) {
-    const auto items = r.sequence("block_camera");
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      YamlReader b(items[i], r.file(), r.itemPath("block_camera", i));
-      CameraBlock cb;
-      cb.when = readWindow(b.node("t"), r.file(), b.keyPath("t"));
-      cb.depth_m = b.number("depth_m", cb.depth_m);
-      cb.coverage = b.number("coverage", cb.coverage);
-      b.finish();
-      f.blocks.push_back(cb);
-    }
-  }
-  if (r.has("joint_state")) {
-    const auto items = r.sequence("joint_state");
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      YamlReader b(items[i], r.file(), r.itemPath("joint_state", i));
-      JointStateGlitch g;
-      g.when = readWindow(b.node("t"), r.file(), b.keyPath("t"));
-      g.joint = b.integer("joint", 0);
-      g.offset_rad = b.number("offset_rad", 0.0);
-      g.nan = b.boolean("nan", false);
-      if (!g.nan && g.offset_rad == 0.0) b.fail("offset_rad", "give offset_rad (non-zero) or nan: true");
-      b.finish();
-      f.joint_glitches.push_back(g);
-    }
-  }
+  readTimedItems(r, "noise_bursts", f.noise_bursts, [](YamlReader& b, NoiseBurst& nb) {
+    nb.sigma_m = b.number("sigma_m", nb.sigma_m);
+    nb.invalid_fraction = b.number("invalid_fraction", nb.invalid_fraction);
+  });
+  readTimedItems(r, "block_camera", f.blocks, [](YamlReader& b, CameraBlock& cb) {
+    cb.depth_m = b.number("depth_m", cb.depth_m);
+    cb.coverage = b.number("coverage", cb.coverage);
+  });
+  readTimedItems(r, "joint_state", f.joint_glitches, [](YamlReader& b, JointStateGlitch& g) {
+    g.joint = b.integer("joint", 0);
+    g.offset_rad = b.number("offset_rad", 0.0);
+    g.nan = b.boolean("nan", false);
+    if (!g.nan && g.offset_rad == 0.0) b.fail("offset_rad", "give offset_rad (non-zero) or nan: true");
+  });
   if (r.has("calibration_error")) {
     YamlReader c = r.child("calibration_error");
     f.calibration.translation_m = c.vec3("translation_m", Eigen::Vector3d::Zero());
