@@ -12,23 +12,12 @@
 #include "setik/perception/camera.hpp"
 #include "setik/render/depth_renderer.hpp"
 #include "setik/render/image.hpp"
+#include "setik/sim/simulated_camera.hpp"
 
 namespace setik::test_support {
 
-// Optical-frame camera pose X_BC at `eye` looking at `target` (z forward, x right, y down),
-// `up` roughly up in the parent frame.
-inline Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
-                                const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ()) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(up).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear().col(0) = x;
-  X.linear().col(1) = y;
-  X.linear().col(2) = z;
-  X.translation() = eye;
-  return X;
-}
+// Optical-frame camera pose X_BC at `eye` looking at `target` (the simulator's helper).
+using sim::lookAt;
 
 inline Eigen::Isometry3d translation(const Eigen::Vector3d& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
