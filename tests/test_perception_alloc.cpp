@@ -1,5 +1,5 @@
-// The per-frame perception path makes no heap allocation once constructed: global operator
-// new is counted around renderer, self-filter, distances and ObstaclePerception::process.
+// The per-frame perception path makes no heap allocation once constructed: operator new and
+// malloc & co. are counted around renderer, self-filter, distances and ObstaclePerception::process.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -10,29 +10,15 @@
 #include "setik/perception/obstacle_perception.hpp"
 #include "support/perception_scene.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_hooks.hpp"
 
 using namespace setik;
 using namespace setik::test_support;
 
 TEST(PerceptionAllocation, PerFramePathDoesNotAllocate) {
+#if !SETIK_NOALLOC_HOOKS
+  GTEST_SKIP() << "allocation hooks are off under AddressSanitizer";
+#endif
   auto model = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(SETIK_SOURCE_DIR "/robots/j2s7s300.urdf"));
   const CameraModel cam(512, 424, 366.4, 367.1, 255.6, 204.0, {0.1, -0.3, 0.0, 0.0, 0.1});
   Eigen::VectorXd q(7);
@@ -48,18 +34,22 @@ TEST(PerceptionAllocation, PerFramePathDoesNotAllocate) {
   DepthImage frame = renderer.depth();
   perception.process(q, frame);  // warm-up
   const long before = g_allocations.load();
+  g_counting = true;
   for (int i = 0; i < 5; ++i) {
     world[0].X_parent_shape.translation().x() += 0.01;
     q[1] += 0.01;
     renderer.render(world, planes, X_BC.inverse());
     std::copy(renderer.depth().data.begin(), renderer.depth().data.end(), frame.data.begin());
     const auto r = perception.process(q, frame);
-    ASSERT_EQ(r.size(), 3u);
+    if (r.size() != 3u) ADD_FAILURE() << "expected 3 control points";
   }
+  g_counting = false;
   EXPECT_EQ(g_allocations.load() - before, 0);
   // The counter works.
   const long mark = g_allocations.load();
+  g_counting = true;
   std::vector<int>* v = new std::vector<int>(10);
+  g_counting = false;
   delete v;
   EXPECT_GE(g_allocations.load() - mark, 2);
 }

@@ -97,7 +97,7 @@ TEST(SafetySupervisor, StalePerceptionStopsWithBoundedDecelerationHoldsAndResume
         EXPECT_LE(std::abs(r.out.qdot[j]), std::abs(prev[j]) + 1e-12);
         EXPECT_LE(std::abs(prev[j] - r.out.qdot[j]), r.cfg.max_deceleration * kDt + 1e-9);
       }
-      if (r.out.qdot.norm() > 0) EXPECT_NEAR(cosine(r.out.qdot, prev), 1.0, 1e-12);
+      if (r.out.qdot.norm() > 0) { EXPECT_NEAR(cosine(r.out.qdot, prev), 1.0, 1e-12); }
       if (r.out.qdot.norm() == 0 && t_zero < 0) t_zero = now;
     }
     prev = r.out.qdot;
@@ -122,7 +122,7 @@ TEST(SafetySupervisor, StalePerceptionStopsWithBoundedDecelerationHoldsAndResume
     ASSERT_EQ(r.safety.update(r.ctrl, r.in, r.out), Status::Ok);
     const double peak = r.out.qdot.lpNorm<Eigen::Infinity>();
     EXPECT_LE(peak, prev_peak + r.cfg.max_acceleration * kDt + 1e-9);
-    if (r.out.qdot.norm() > 0) EXPECT_NEAR(cosine(r.out.qdot, r.ref_out.qdot), 1.0, 1e-9);  // uniform scale
+    if (r.out.qdot.norm() > 0) { EXPECT_NEAR(cosine(r.out.qdot, r.ref_out.qdot), 1.0, 1e-9); }  // uniform scale
     normal = r.out.safety.state == SafetyState::Normal;
     prev_peak = peak;
     r.q += r.out.qdot * kDt;
@@ -314,7 +314,7 @@ TEST(SafetySupervisor, StopNeverCrossesAJointLimit) {
     if (k < 2) safety.requestStop(false);
     else safety.requestStop(true);             // operator stop at 20 ms
     const Status s = safety.update(ctrl, in, out);
-    if (k >= 2) EXPECT_EQ(s, Status::Stopping);
+    if (k >= 2) { EXPECT_EQ(s, Status::Stopping); }
     if (k == 1) v_at_stop = out.qdot[1];
     q += out.qdot * kDt;
     ASSERT_LE(q[1], model->upperLimits()[1]) << "cycle " << k;
