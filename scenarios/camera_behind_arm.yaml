@@ -58,16 +58,14 @@ perception:
 
 cameras:
   - name: kinect2
-    # profile: ideal — no latency, no time-of-flight effects (docs/design.md, "The simulated
-    # camera"). kinect_v2 is not the default yet: with it the case studies' perceived
-    # distances fall to a few cm (docs/design.md).
-    profile: ideal
+    # profile: kinect_v2 — 50 ms latency, noise growing with depth and off centre, grazing and
+    # dark dropouts, flying pixels (docs/design.md, "The simulated camera").
+    profile: kinect_v2
     # Kinect v2 depth camera, defaults: 512x424, fx 366.38, fy 367.14, cx 255.65, cy 203.98, 30 Hz
     # On the far side of the arm from the person (-y): the arm stands between the camera and
     # the person's hand, which it hides when it passes in front of it.
     pose: {eye: [-0.2, -1.9, 1.1], target: [-0.1, 0.6, 0.5]}
     rate_hz: 30
-    noise: {sigma_at_1m_m: 0.0015, exponent: 2.0, quantization_m: 0.001, min_range_m: 0.5, max_range_m: 4.5}
 
 scene:
   planes:

@@ -207,8 +207,16 @@ TEST(OcclusionMap, WhatWalksBehindTheArmStaysAndGrowsAtHumanSpeed) {
   map.update(2.0 / 30);
   std::vector<char> now_source(voxels, 0);
   noteSources(now_source);
-  const int reach_steps = static_cast<int>(std::ceil(o.person_reach_m / o.voxel_m - 1e-9));
-  std::vector<int> bfs(voxels, -1), cheb(voxels, 1 << 20), cheb_now(voxels, 1 << 20);
+  // Within a person's reach: voxel centres within the reach plus a voxel's diagonal of the
+  // centre of a voxel of a seen surface (Euclidean, in voxels).
+  const double reach_voxels = o.person_reach_m / o.voxel_m + std::sqrt(3.0);
+  auto euclid = [](int a, int b, int c) { return std::sqrt(double(a) * a + double(b) * b + double(c) * c); };
+  std::vector<char> now_fg(voxels, 0);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) now_fg[id(i, j, k)] = map.seenSurface(i, j, k);
+  std::vector<int> bfs(voxels, -1), cheb(voxels, 1 << 20);
+  std::vector<double> dist_fg(voxels, 1e9);
   std::vector<std::size_t> queue;
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
@@ -241,7 +249,7 @@ TEST(OcclusionMap, WhatWalksBehindTheArmStaysAndGrowsAtHumanSpeed) {
               if (ever_source[id(a, b, c)] || now_source[id(a, b, c)]) {
                 const int d = std::max({std::abs(a - i), std::abs(b - j), std::abs(c - k)});
                 cheb[id(i, j, k)] = std::min(cheb[id(i, j, k)], d);
-                if (now_source[id(a, b, c)]) cheb_now[id(i, j, k)] = std::min(cheb_now[id(i, j, k)], d);
+                if (now_fg[id(a, b, c)]) dist_fg[id(i, j, k)] = std::min(dist_fg[id(i, j, k)], euclid(a - i, b - j, c - k));
               }
   // Steps the map owes: human speed × time, in whole voxels, never behind (1 at t = 1/30).
   double owed = 0.0;
@@ -257,14 +265,14 @@ TEST(OcclusionMap, WhatWalksBehindTheArmStaysAndGrowsAtHumanSpeed) {
     const int steps = static_cast<int>(std::ceil(owed / o.voxel_m - 1e-9));
     owed -= steps * o.voxel_m;
     steps_total += steps;
-    const double reach_voxels = o.human_speed_mps * (t - 1.0 / 30) / o.voxel_m;
+    const double grown_voxels = o.human_speed_mps * (t - 1.0 / 30) / o.voxel_m;
     for (int k = 0; k < nz; ++k)
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
           const std::size_t v = id(i, j, k);
           // Never behind human speed: hidden voxels the hand could have reached (within the
           // person's reach of the body, which is seen) are possible.
-          if (bfs[v] >= 0 && bfs[v] <= reach_voxels && cheb_now[v] <= reach_steps) {
+          if (bfs[v] >= 0 && bfs[v] <= grown_voxels && dist_fg[v] <= reach_voxels) {
             EXPECT_TRUE(map.possible(i, j, k)) << "t " << t << " at " << map.centre(i, j, k).transpose();
             grew += bfs[v] > 0;
           }
@@ -276,12 +284,10 @@ TEST(OcclusionMap, WhatWalksBehindTheArmStaysAndGrowsAtHumanSpeed) {
   }
   EXPECT_GT(grew, 0);
   // The person leaves (the body out of view... of this box: gone), the arm still hides where
-  // the hand was: only hidden voxels within reach of what remains a source (the box's voxels
-  // out of view) may still be possible; the hand left with its body.
+  // the hand was: only hidden voxels within reach of a seen surface may still be possible
+  // (none is left); the hand left with its body.
   map.observe(0, cam, Eigen::Isometry3d::Identity(), frame(cam, 1.9, big_arm), big_mask, DepthImage{}, 0.5, 4.5);
   map.update(9.0 / 30);
-  std::fill(now_source.begin(), now_source.end(), 0);
-  noteSources(now_source);
   int cleared = 0;
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
@@ -290,12 +296,12 @@ TEST(OcclusionMap, WhatWalksBehindTheArmStaysAndGrowsAtHumanSpeed) {
           cleared += bfs[id(i, j, k)] >= 0 && map.cell(i, j, k) == OcclusionMap::kHidden;
           continue;
         }
-        int d = 1 << 20;
+        double d = 1e9;
         for (int c = 0; c < nz; ++c)
           for (int b = 0; b < ny; ++b)
             for (int a = 0; a < nx; ++a)
-              if (now_source[id(a, b, c)]) d = std::min(d, std::max({std::abs(a - i), std::abs(b - j), std::abs(c - k)}));
-        EXPECT_LE(d, reach_steps) << map.centre(i, j, k).transpose();
+              if (map.seenSurface(a, b, c)) d = std::min(d, euclid(a - i, b - j, c - k));
+        EXPECT_LE(d, reach_voxels) << map.centre(i, j, k).transpose();
       }
   EXPECT_GT(cleared, 0);
   // Seen again: the arm moves away, the space is free and forgotten.
@@ -400,6 +406,7 @@ namespace {
 struct ReferenceCamera {
   std::vector<float> static_depth;
   std::vector<OcclusionMap::Cell> cell;
+  std::vector<char> surface;  // holds a foreground return's point
 
   void observe(const OcclusionMap& map, const CameraModel& cam, const Eigen::Isometry3d& X_BC, const DepthImage& raw,
                const MaskImage& mask, const DepthImage& virt, double min_valid_m, double max_valid_m) {
@@ -409,16 +416,28 @@ struct ReferenceCamera {
     std::vector<float> md(static_cast<std::size_t>(w) * h), fgd(md.size());
     std::vector<char> raw_fg(md.size(), 0), robot(md.size(), 0);
     const float lo = static_cast<float>(min_valid_m), hi = static_cast<float>(max_valid_m);
+    const float t0 = static_cast<float>(o.foreground_tolerance_m), t1 = static_cast<float>(o.foreground_tolerance_per_m);
+    auto isValid = [&](float z) { return std::isfinite(z) && z > lo && z <= hi; };
     for (std::size_t p = 0; p < md.size(); ++p) {
       const float d = raw.data[p];
-      const bool valid = std::isfinite(d) && d > lo && d <= hi;
+      const bool valid = isValid(d);
+      // On a depth discontinuity of this frame: a valid 4-neighbour differs by more than the
+      // tolerance at this pixel's depth.
+      const int u = static_cast<int>(p % static_cast<std::size_t>(w)), v = static_cast<int>(p / static_cast<std::size_t>(w));
+      bool edge = false;
+      for (const auto [du, dv] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}})
+        if (valid && cam.inImage(u + du, v + dv)) {
+          const float n = raw.data[cam.index(u + du, v + dv)];
+          edge = edge || (isValid(n) && std::abs(d - n) > t0 + t1 * d);
+        }
       robot[p] = !mask.empty() && mask.data[p] != 0;
       const float arm = virt.empty() ? 0.0f : virt.data[p];
       md[p] = valid ? d : robot[p] ? (arm > 0.0f ? arm : 0.0f) : hi;
       float& s = static_depth[p];
-      const float tol = static_cast<float>(o.foreground_tolerance_m) + static_cast<float>(o.foreground_tolerance_per_m) * s;
+      const float tol = t0 + t1 * s;
       if (robot[p]) continue;
       if (!valid) s = 0.0f;
+      else if (edge) continue;
       else if (s == 0.0f || d > s + tol) s = d;
       else if (d >= s - tol) s += 0.1f * (d - s);
       else raw_fg[p] = 1;
@@ -432,6 +451,7 @@ struct ReferenceCamera {
         fgd[cam.index(u, v)] = raw_fg[cam.index(u, v)] && n >= 2 ? md[cam.index(u, v)] : INFINITY;
       }
     cell.assign(static_cast<std::size_t>(map.nx()) * map.ny() * map.nz(), OcclusionMap::kOutOfView);
+    surface.assign(cell.size(), 0);
     const double a = o.voxel_m * std::sqrt(3.0) / 2.0;
     std::size_t id = 0;
     for (int k = 0; k < map.nz(); ++k)
@@ -461,6 +481,18 @@ struct ReferenceCamera {
           else if (!any_robot && dmin > 0.0f && near < dmin) c = OcclusionMap::kStatic;
           cell[id] = c;
         }
+    // The voxels holding a foreground return's point.
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u) {
+        const float d = fgd[cam.index(u, v)];
+        if (!std::isfinite(d)) continue;
+        const Eigen::Vector3d q =
+            (X_BC * Eigen::Vector3d(cam.rayX(u, v) * d, cam.rayY(u, v) * d, d) - o.box_min_B) / o.voxel_m;
+        const int i = static_cast<int>(std::floor(q.x())), j = static_cast<int>(std::floor(q.y())),
+                  k = static_cast<int>(std::floor(q.z()));
+        if (i >= 0 && j >= 0 && k >= 0 && i < map.nx() && j < map.ny() && k < map.nz())
+          surface[(static_cast<std::size_t>(k) * map.ny() + j) * map.nx() + i] = 1;
+      }
   }
 };
 
@@ -496,8 +528,9 @@ TEST(OcclusionMap, FastPathEqualsAPerVoxelReferenceOnRandomPoses) {
   };
   Eigen::Isometry3d pose[2] = {randomPose(), randomPose()};
   double owed = 0.0, t = 0.0;
-  const int reach_steps = static_cast<int>(std::ceil(o.person_reach_m / o.voxel_m - 1e-9));
-  int counts[5] = {0, 0, 0, 0, 0}, grown = 0;
+  // Within the reach of a foreground voxel: centres within the reach plus a voxel's diagonal.
+  const double reach_voxels = o.person_reach_m / o.voxel_m + std::sqrt(3.0);
+  int counts[5] = {0, 0, 0, 0, 0}, grown = 0, seen_surface = 0, shadow = 0;
   for (int f = 0; f < 12; ++f) {
     if (f % 4 == 0 && f > 0) pose[f % 8 == 0 ? 0 : 1] = randomPose();  // the others repeat
     for (int c = 0; c < 2; ++c) {
@@ -560,18 +593,24 @@ TEST(OcclusionMap, FastPathEqualsAPerVoxelReferenceOnRandomPoses) {
           }
       grow.swap(next);
     }
+    // The seen people: fused foreground holding a foreground return in some camera.
     std::vector<std::array<int, 3>> fg_voxels;
     for (int k = 0; k < nz; ++k)
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i)
-          if (fused[id(i, j, k)] == OcclusionMap::kForeground) fg_voxels.push_back({i, j, k});
+          if (fused[id(i, j, k)] == OcclusionMap::kForeground && (ref[0].surface[id(i, j, k)] || ref[1].surface[id(i, j, k)])) {
+            fg_voxels.push_back({i, j, k});
+            ++seen_surface;
+          }
     for (int k = 0; k < nz; ++k)
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
           const std::size_t v = id(i, j, k);
           bool in_reach = false;
-          for (const auto& q : fg_voxels)
-            in_reach = in_reach || std::max({std::abs(q[0] - i), std::abs(q[1] - j), std::abs(q[2] - k)}) <= reach_steps;
+          for (const auto& q : fg_voxels) {
+            const double di = q[0] - i, dj = q[1] - j, dk = q[2] - k;
+            in_reach = in_reach || std::sqrt(di * di + dj * dj + dk * dk) <= reach_voxels;
+          }
           possible[v] = fused[v] == OcclusionMap::kForeground || fused[v] == OcclusionMap::kOutOfView ||
                         (fused[v] == OcclusionMap::kHidden && grow[v] && in_reach);
           grown += fused[v] == OcclusionMap::kHidden && possible[v];
@@ -582,9 +621,96 @@ TEST(OcclusionMap, FastPathEqualsAPerVoxelReferenceOnRandomPoses) {
           }
           ASSERT_EQ(map.cell(i, j, k), fused[v]) << "frame " << f << " voxel " << i << " " << j << " " << k;
           ASSERT_EQ(map.possible(i, j, k), possible[v]) << "frame " << f << " voxel " << i << " " << j << " " << k;
+          const bool surface = fused[v] == OcclusionMap::kForeground && (ref[0].surface[v] || ref[1].surface[v]);
+          ASSERT_EQ(map.seenSurface(i, j, k), surface) << "frame " << f << " voxel " << i << " " << j << " " << k;
+          shadow += fused[v] == OcclusionMap::kForeground && !surface;
         }
   }
-  // Every class occurred, and the memory held hidden space.
+  // Every class occurred, the memory held hidden space, and foreground was both a seen
+  // surface and a shadow behind one.
   for (int c = 0; c < 5; ++c) EXPECT_GT(counts[c], 100) << "class " << c;
   EXPECT_GT(grown, 0);
+  EXPECT_GT(seen_surface, 0);
+  EXPECT_GT(shadow, 0);
+}
+
+// The simulated Kinect v2 (noise growing with depth and off the image centre, flying pixels
+// mixing the two sides of every depth discontinuity, dropouts at grazing incidence) watching a
+// static cell: a cabinet and a pole in front of a wall, the floor. Over 3 s nothing may become
+// foreground, so nothing may seed the memory; then a person (a cylinder) walks in: foreground
+// voxels appear next to the person's surface, and every one lies on a camera ray that passes the
+// person (analytic geometry: the ray's distance to the person's axis).
+TEST(OcclusionMap, KinectStaticEdgesAreNoForegroundAndAPersonIs) {
+  sim::SimulatedCameraConfig config = sim::SimulatedCameraConfig::fromProfile(sim::CameraProfile::KinectV2);
+  const Eigen::Vector3d eye_B(-2.4, -0.3, 1.3);
+  config.X_BC = sim::lookAt(eye_B, Eigen::Vector3d(0.2, 0.0, 0.4));
+  sim::SimulatedDepthCamera camera(config, 7, 0);
+  OcclusionMap map(OcclusionMapOptions{}, 1);
+  const std::vector<Plane> planes = {Plane::fromPointNormal({0, 0, -0.5}, Eigen::Vector3d::UnitZ()),
+                                     Plane::fromPointNormal({1.9, 0, 0}, -Eigen::Vector3d::UnitX())};
+  std::vector<Shape> shapes = {
+      Shape::box({0.5, 0.6, 1.2}, Eigen::Isometry3d(Eigen::Translation3d(0.6, -0.7, 0.1))),
+      Shape::cylinder(0.05, 2.0, Eigen::Isometry3d(Eigen::Translation3d(0.2, 0.9, 0.5)))};
+  const MaskImage no_arm;
+  const DepthImage no_virtual;
+  auto observe = [&](int f) {
+    camera.capture(shapes, planes, static_cast<std::uint64_t>(f));
+    map.observe(0, camera.camera(), config.X_BC, camera.depth(), no_arm, no_virtual, config.noise.min_range_m,
+                config.noise.max_range_m);
+    map.update(f / 30.0);
+  };
+  auto count = [&](OcclusionMap::Cell which) {
+    int n = 0;
+    for (int k = 0; k < map.nz(); ++k)
+      for (int j = 0; j < map.ny(); ++j)
+        for (int i = 0; i < map.nx(); ++i) n += map.cell(i, j, k) == which;
+    return n;
+  };
+  int edge_pixels = 0;  // the mixed band is there: returns off both sides' ideal depths
+  for (int f = 0; f < 90; ++f) {
+    observe(f);
+    ASSERT_EQ(count(OcclusionMap::kForeground), 0) << "frame " << f;
+    if (f == 89) {
+      const DepthImage& d = camera.depth();
+      const DepthImage& ideal = camera.idealDepth();
+      for (std::size_t p = 0; p < d.size(); ++p) {
+        const int u = static_cast<int>(p % d.width), v = static_cast<int>(p / d.width);
+        if (d.data[p] <= 0.0f || u < 1 || v < 1 || u + 1 >= d.width || v + 1 >= d.height) continue;
+        float lo = ideal.data[p], hi = ideal.data[p];
+        for (const std::size_t q : {p - 1, p + 1, p - d.width, p + d.width})
+          if (ideal.data[q] > 0.0f) lo = std::min(lo, ideal.data[q]), hi = std::max(hi, ideal.data[q]);
+        edge_pixels += d.data[p] > lo + 0.1f && d.data[p] < hi - 0.1f;
+      }
+    }
+  }
+  EXPECT_GT(edge_pixels, 100);
+  EXPECT_GT(count(OcclusionMap::kStatic) + count(OcclusionMap::kFree), map.nx() * map.ny() * map.nz() / 4);
+  // The person: radius 0.2 m, 1.7 m tall, feet on the floor, 1.2 m to the camera's side of the
+  // cabinet.
+  const Eigen::Vector3d axis_B(-0.3, 0.3, 0.35);
+  const double radius_m = 0.2;
+  shapes.push_back(Shape::cylinder(radius_m, 1.7, Eigen::Isometry3d(Eigen::Translation3d(axis_B))));
+  for (int f = 90; f < 100; ++f) observe(f);
+  const double a = map.options().voxel_m * std::sqrt(3.0) / 2.0;
+  int foreground = 0, next_to_person = 0;
+  for (int k = 0; k < map.nz(); ++k)
+    for (int j = 0; j < map.ny(); ++j)
+      for (int i = 0; i < map.nx(); ++i) {
+        if (map.cell(i, j, k) != OcclusionMap::kForeground) continue;
+        ++foreground;
+        const Eigen::Vector3d c = map.centre(i, j, k);
+        // The ray eye → c against the vertical axis through axis_B (horizontal distance, the
+        // cylinder being vertical): the nearest approach in the xy plane.
+        const Eigen::Vector2d e = eye_B.head<2>(), dir = (c - eye_B).head<2>().normalized();
+        const Eigen::Vector2d to_axis = axis_B.head<2>() - e;
+        const double t = std::max(0.0, to_axis.dot(dir));
+        const double miss_m = (e + t * dir - axis_B.head<2>()).norm();
+        // A footprint reaches about one voxel beyond the sphere of the voxel (rounding, the
+        // 2-pixel edge band, the lens), and the person's own flying pixels one more pixel.
+        EXPECT_LT(miss_m, radius_m + 2 * a + 0.05) << "voxel (" << i << ", " << j << ", " << k << ")";
+        const double to_surface = std::abs((c - axis_B).head<2>().norm() - radius_m);
+        next_to_person += to_surface < 2 * a && std::abs(c.z() - axis_B.z()) < 0.85;
+      }
+  EXPECT_GT(foreground, 20);
+  EXPECT_GT(next_to_person, 5);
 }

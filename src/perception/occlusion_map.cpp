@@ -81,6 +81,85 @@ void dilateRows(const std::uint8_t* in, std::uint8_t* out, int n, int len, std::
     }
   }
 }
+// edge[p] = 1 where pixel p's return and a 4-neighbour's (both valid: in (lo, hi]) differ by
+// more than the foreground tolerance at p's depth, tol0 + tol1·d (0 elsewhere).
+void markEdges(const float* d, std::uint8_t* edge, int w, int h, float lo, float hi, float tol0, float tol1) {
+  auto valid = [&](float z) { return z > lo && z <= hi; };  // false for NaN
+  auto scalar = [&](int u, int v) {
+    const std::size_t p = static_cast<std::size_t>(v) * w + u;
+    const float z = d[p];
+    bool e = false;
+    if (valid(z)) {
+      const float tol = tol0 + tol1 * z;
+      auto differs = [&](std::size_t q) { return valid(d[q]) && std::abs(z - d[q]) > tol; };
+      e = (u > 0 && differs(p - 1)) || (u + 1 < w && differs(p + 1)) || (v > 0 && differs(p - w)) ||
+          (v + 1 < h && differs(p + w));
+    }
+    edge[p] = e ? 1 : 0;
+  };
+  for (int v = 0; v < h; ++v) {
+    int u = 0;
+#if defined(__SSE2__)
+    if (v > 0 && v + 1 < h) {
+      const __m128 vlo = _mm_set1_ps(lo), vhi = _mm_set1_ps(hi), vt0 = _mm_set1_ps(tol0), vt1 = _mm_set1_ps(tol1);
+      const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+      const __m128i one8 = _mm_set1_epi8(1);
+      auto ok = [&](__m128 z) { return _mm_and_ps(_mm_cmpgt_ps(z, vlo), _mm_cmple_ps(z, vhi)); };
+      scalar(0, v);
+      u = 1;
+      for (; u + 5 <= w; u += 4) {
+        const float* c = d + static_cast<std::size_t>(v) * w + u;
+        const __m128 z = _mm_loadu_ps(c);
+        const __m128 tol = _mm_add_ps(vt0, _mm_mul_ps(vt1, z));
+        __m128 e = _mm_setzero_ps();
+        for (const float* n : {c - 1, c + 1, c - w, c + w}) {
+          const __m128 zn = _mm_loadu_ps(n);
+          e = _mm_or_ps(e, _mm_and_ps(ok(zn), _mm_cmpgt_ps(_mm_and_ps(_mm_sub_ps(z, zn), abs_mask), tol)));
+        }
+        e = _mm_and_ps(e, ok(z));
+        const __m128i w16 = _mm_packs_epi32(_mm_castps_si128(e), _mm_castps_si128(e));
+        const std::int32_t four = _mm_cvtsi128_si32(_mm_and_si128(_mm_packs_epi16(w16, w16), one8));
+        std::memcpy(edge + static_cast<std::size_t>(v) * w + u, &four, 4);
+      }
+    }
+#endif
+    for (; u < w; ++u) scalar(u, v);
+  }
+}
+// The squared distance transform of one line (Felzenszwalb and Huttenlocher's lower envelope
+// of parabolas): out[q] = min over p of (q − p)² + f[p], over the samples p with finite f (out
+// = +inf when none). The inputs and outputs are whole numbers below 2^24 (exact in float); the
+// parabolas' intersections are kept in double. v, z: scratch of n and n + 1 entries.
+void squaredDistanceLine(const float* f, float* out, int n, int* v, double* z) {
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  constexpr double dinf = std::numeric_limits<double>::infinity();
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (!(f[q] < inf)) continue;
+    const double fq = static_cast<double>(f[q]) + static_cast<double>(q) * q;
+    double s = -dinf;
+    while (k >= 0) {
+      const int p = v[k];
+      s = (fq - (static_cast<double>(f[p]) + static_cast<double>(p) * p)) / (2.0 * (q - p));
+      if (s > z[k]) break;
+      --k;
+    }
+    ++k;
+    v[k] = q;
+    z[k] = k == 0 ? -dinf : s;
+    z[k + 1] = dinf;
+  }
+  if (k < 0) {
+    std::fill(out, out + n, inf);
+    return;
+  }
+  int j = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[j + 1] < static_cast<double>(q)) ++j;
+    const float d = static_cast<float>(q - v[j]);
+    out[q] = d * d + f[v[j]];
+  }
+}
 }  // namespace
 
 void OcclusionMapOptions::validate(const std::string& source) const {
@@ -110,6 +189,7 @@ OcclusionMap::OcclusionMap(OcclusionMapOptions options, int cameras) : options_(
   cams_.resize(static_cast<std::size_t>(cameras));
   for (CameraState& cs : cams_) {
     cs.cell.assign(voxels, kOutOfView);
+    cs.surface.assign(voxels, 0);
     cs.footprints.reserve(voxels);  // a change of pose re-projects without allocating
     cs.needed.assign(kLevels, PixelRect{});
   }
@@ -118,8 +198,19 @@ OcclusionMap::OcclusionMap(OcclusionMapOptions options, int cameras) : options_(
   scratch_.assign(voxels, 0);
   reach_.assign(voxels, 0);
   dilated_.assign(voxels, 0);
+  seen_.assign(voxels, 0);
   window_.assign(static_cast<std::size_t>(n_[0]) * n_[1], 0u);
-  reach_steps_ = static_cast<int>(std::ceil(options_.person_reach_m / options_.voxel_m - 1e-9));
+  // A person's part anywhere in a foreground voxel, a point it reaches anywhere in a hidden
+  // voxel: their centres lie within the reach plus a voxel's diagonal.
+  const double reach_voxels = options_.person_reach_m / options_.voxel_m + std::sqrt(3.0);
+  reach_steps_ = static_cast<int>(std::floor(reach_voxels + 1e-9));
+  reach2_voxels_ = static_cast<float>(reach_voxels * reach_voxels * (1.0 + 1e-6));
+  const int longest = std::max({n_[0], n_[1], n_[2]});
+  line_in_.assign(static_cast<std::size_t>(longest), 0.0f);
+  line_out_.assign(static_cast<std::size_t>(longest), 0.0f);
+  line_v_.assign(static_cast<std::size_t>(longest), 0);
+  line_z_.assign(static_cast<std::size_t>(longest) + 1, 0.0);
+  reach_d2_.assign(voxels, 0.0f);
 }
 
 Eigen::Vector3d OcclusionMap::centre(int i, int j, int k) const {
@@ -273,13 +364,22 @@ void OcclusionMap::observe(int camera, const CameraModel& cam, const Eigen::Isom
     cs.min_depth.assign(kLevels, std::vector<float>(pixels, 0.0f));
     cs.fg_depth.assign(kLevels, std::vector<float>(pixels, kNoForeground));
     cs.raw_fg.assign(pixels, 0);
+    cs.edge.assign(pixels, 0);
     cs.any_robot.assign(kLevels, std::vector<std::uint8_t>(pixels, 0));
   }
   // Level 0: each pixel's measured depth (0 = none) and whether it is foreground. The static
   // depth follows the surface a pixel sees: its first return, then a running mean of the
   // returns within the tolerance (noise: a running max would drift up by the extremes of the
   // noise, and the next ordinary return would look nearer), and jumps to a return farther by
-  // more (what stood in front has gone). A return nearer by more is foreground.
+  // more (what stood in front has gone). A return nearer by more is foreground. Except along
+  // this frame's depth discontinuities (a return that differs from a 4-neighbour's by more
+  // than the tolerance): there a time-of-flight pixel mixes the two surfaces (a flying pixel,
+  // anywhere between the near and the far depth), so its return neither moves the static
+  // depth (a mixed return farther than the near surface would push it back, and the near
+  // surface's ordinary returns would then look nearer for good) nor counts as foreground (a
+  // mixed return nearer than the far surface is no person). What is lost: a person's
+  // silhouette pixels, and a person thinner than three pixels (the distances, which see every
+  // return, still have them).
   float* md = cs.min_depth[0].data();
   float* st = cs.static_depth.data();
   std::uint8_t* raw_fg = cs.raw_fg.data();
@@ -290,6 +390,8 @@ void OcclusionMap::observe(int camera, const CameraModel& cam, const Eigen::Isom
   const float lo = static_cast<float>(min_valid_m), hi = static_cast<float>(max_valid_m);
   const float tol0 = static_cast<float>(options_.foreground_tolerance_m),
               tol1 = static_cast<float>(options_.foreground_tolerance_per_m);
+  std::uint8_t* const edge = cs.edge.data();
+  markEdges(depth, edge, w, h, lo, hi, tol0, tol1);
   // Branch-free (the rule above evaluated for every case, and selected), four pixels at a
   // time where SSE2 is there; the same float operations as the scalar loop, so the same
   // results.
@@ -311,14 +413,16 @@ void OcclusionMap::observe(int camera, const CameraModel& cam, const Eigen::Isom
       const __m128 d = _mm_loadu_ps(depth + p0);
       const __m128 valid = _mm_and_ps(_mm_cmplt_ps(_mm_and_ps(d, abs_mask), inf),
                                       _mm_and_ps(_mm_cmpgt_ps(d, vlo), _mm_cmple_ps(d, vhi)));
-      __m128 robot = zero;
-      if (robot_px) {
+      // Four bytes to four 0/−1 lanes (−1 where the byte is not 0).
+      auto lanes = [](const std::uint8_t* bytes4) {
         std::int32_t four;
-        std::memcpy(&four, robot_px + p0, 4);
+        std::memcpy(&four, bytes4, 4);
         const __m128i b = _mm_cvtsi32_si128(four);
         const __m128i w32 = _mm_unpacklo_epi16(_mm_unpacklo_epi8(b, _mm_setzero_si128()), _mm_setzero_si128());
-        robot = _mm_castsi128_ps(_mm_xor_si128(_mm_cmpeq_epi32(w32, _mm_setzero_si128()), _mm_set1_epi32(-1)));
-      }
+        return _mm_castsi128_ps(_mm_xor_si128(_mm_cmpeq_epi32(w32, _mm_setzero_si128()), _mm_set1_epi32(-1)));
+      };
+      const __m128 robot = robot_px ? lanes(robot_px + p0) : zero;
+      const __m128 mixed = lanes(edge + p0);
       const __m128 s = _mm_loadu_ps(st + p0);
       const __m128 tol = _mm_add_ps(vt0, _mm_mul_ps(vt1, s));
       const __m128 arm = arm_depth ? _mm_loadu_ps(arm_depth + p0) : zero;
@@ -327,8 +431,8 @@ void OcclusionMap::observe(int camera, const CameraModel& cam, const Eigen::Isom
       const __m128 jump = _mm_or_ps(_mm_cmpeq_ps(s, zero), _mm_cmpgt_ps(d, _mm_add_ps(s, tol)));
       const __m128 within = _mm_cmpge_ps(d, _mm_sub_ps(s, tol));
       const __m128 mean = _mm_add_ps(s, _mm_mul_ps(tenth, _mm_sub_ps(d, s)));
-      _mm_storeu_ps(st + p0, select(robot, s, select(valid, select(jump, d, select(within, mean, s)), zero)));
-      const __m128 fg = _mm_andnot_ps(robot, _mm_andnot_ps(jump, _mm_andnot_ps(within, valid)));
+      _mm_storeu_ps(st + p0, select(robot, s, select(valid, select(mixed, s, select(jump, d, select(within, mean, s))), zero)));
+      const __m128 fg = _mm_andnot_ps(_mm_or_ps(robot, mixed), _mm_andnot_ps(jump, _mm_andnot_ps(within, valid)));
       const std::int32_t rb4 = bytes(robot), fg4 = bytes(fg);
       std::memcpy(rb0 + p0, &rb4, 4);
       std::memcpy(raw_fg + p0, &fg4, 4);
@@ -352,8 +456,9 @@ void OcclusionMap::observe(int camera, const CameraModel& cam, const Eigen::Isom
     const bool jump = s == 0.0f || d > s + tol;  // the first return, or a farther surface
     const bool within = d >= s - tol;            // the same surface: the running mean
     const float mean = s + 0.1f * (d - s);
-    st[p] = robot ? s : !valid ? 0.0f : jump ? d : within ? mean : s;
-    raw_fg[p] = !robot && valid && !jump && !within ? 1 : 0;  // nearer by more: foreground
+    const bool mixed = edge[p] != 0;
+    st[p] = robot ? s : !valid ? 0.0f : mixed ? s : jump ? d : within ? mean : s;
+    raw_fg[p] = !robot && !mixed && valid && !jump && !within ? 1 : 0;  // nearer by more: foreground
   }
   // Bounding boxes of the raw foreground and of the arm's pixels.
   PixelRect raw_fg_box, robot_box;
@@ -430,15 +535,36 @@ void OcclusionMap::observe(int camera, const CameraModel& cam, const Eigen::Isom
       const float* fgl = fgp[l];
       const std::uint8_t* rbl = rbp[l];
       if (meets(fg_box, f.u0, f.v0, side) &&
-          std::min(std::min(fgl[q00], fgl[q10]), std::min(fgl[q01], fgl[q11])) <= f.foreground_to)
+          std::min(std::min(fgl[q00], fgl[q10]), std::min(fgl[q01], fgl[q11])) <= f.foreground_to) {
         c = kForeground;  // at or behind a foreground pixel's surface: may hold that person
-      else if (!(meets(robot_box, f.u0, f.v0, side) && (rbl[q00] | rbl[q10] | rbl[q01] | rbl[q11])) &&
+      } else if (!(meets(robot_box, f.u0, f.v0, side) && (rbl[q00] | rbl[q10] | rbl[q01] | rbl[q11])) &&
                dmin > 0.0f && dmin >= f.static_from)
         c = kStatic;
       else
         c = kHidden;
     }
     cell[f.voxel] = c;
+  }
+  // The seen surface: the voxels that hold a foreground return's point (a foreground voxel, as
+  // the point is at the voxel's depth).
+  std::fill(cs.surface.begin(), cs.surface.end(), std::uint8_t{0});
+  if (fg_box.u1 >= fg_box.u0) {
+    const double* rx = cam.raysX();
+    const double* ry = cam.raysY();
+    const Eigen::Matrix3d R = X_BC.linear();
+    const Eigen::Vector3d t = X_BC.translation();
+    const double inv = 1.0 / options_.voxel_m;
+    for (int v = fg_box.v0; v <= fg_box.v1; ++v)
+      for (int u = fg_box.u0; u <= fg_box.u1; ++u) {
+        const std::size_t p = static_cast<std::size_t>(v) * w + u;
+        if (!std::isfinite(fg[p])) continue;
+        const double z = fg[p];
+        const Eigen::Vector3d q = (R * Eigen::Vector3d(rx[p] * z, ry[p] * z, z) + t - options_.box_min_B) * inv;
+        const int i = static_cast<int>(std::floor(q.x())), j = static_cast<int>(std::floor(q.y())),
+                  k = static_cast<int>(std::floor(q.z()));
+        if (i < 0 || j < 0 || k < 0 || i >= n_[0] || j >= n_[1] || k >= n_[2]) continue;
+        cs.surface[index(i, j, k)] = 1;
+      }
   }
 }
 
@@ -483,6 +609,45 @@ void OcclusionMap::dilate(std::vector<std::uint8_t>& grid, int steps, const int 
   }
 }
 
+// reach_ (1 on the foreground) := 1 where a voxel's centre lies within the reach (plus a
+// voxel's diagonal) of a foreground voxel's centre, within the voxel box [lo, hi] (which holds
+// every foreground voxel and every voxel so near one): the exact Euclidean distance transform,
+// separable — per line along x, then y, then z, the squared distance over the lines before.
+void OcclusionMap::withinReach(const int lo[3], const int hi[3]) {
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  const std::size_t nx = static_cast<std::size_t>(n_[0]), slice = nx * static_cast<std::size_t>(n_[1]);
+  float* d2 = reach_d2_.data();
+  float* in = line_in_.data();
+  float* out = line_out_.data();
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j) {
+      const std::size_t base = static_cast<std::size_t>(k) * slice + static_cast<std::size_t>(j) * nx;
+      for (int i = lo[0]; i <= hi[0]; ++i) d2[base + i] = reach_[base + i] ? 0.0f : inf;
+    }
+  // Along axis a (stride between neighbours), over every line of the box across the other two.
+  auto pass = [&](int a, std::size_t stride) {
+    const int b = a == 0 ? 1 : 0, c = a == 2 ? 1 : 2;
+    const std::size_t step[3] = {1, nx, slice};
+    const int n = hi[a] - lo[a] + 1;
+    for (int y = lo[c]; y <= hi[c]; ++y)
+      for (int x = lo[b]; x <= hi[b]; ++x) {
+        const std::size_t first = static_cast<std::size_t>(lo[a]) * step[a] + static_cast<std::size_t>(x) * step[b] +
+                                  static_cast<std::size_t>(y) * step[c];
+        for (int q = 0; q < n; ++q) in[q] = d2[first + static_cast<std::size_t>(q) * stride];
+        squaredDistanceLine(in, out, n, line_v_.data(), line_z_.data());
+        for (int q = 0; q < n; ++q) d2[first + static_cast<std::size_t>(q) * stride] = out[q];
+      }
+  };
+  pass(0, 1);
+  pass(1, nx);
+  pass(2, slice);
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j) {
+      const std::size_t base = static_cast<std::size_t>(k) * slice + static_cast<std::size_t>(j) * nx;
+      for (int i = lo[0]; i <= hi[0]; ++i) reach_[base + i] = d2[base + i] <= reach2_voxels_ ? 1 : 0;
+    }
+}
+
 void OcclusionMap::update(double t_s) {
   const std::size_t voxels = fused_.size();
   // Raw pointers: the uint8 stores below would otherwise make the compiler reload every
@@ -502,6 +667,12 @@ void OcclusionMap::update(double t_s) {
       acc[v] |= static_cast<std::uint8_t>(((c[v] == kFree) | (c[v] == kStatic)) | ((c[v] == kForeground) << 1) |
                                           ((c[v] != kOutOfView) << 2));
   }
+  // A seen person's surface: foreground with a foreground return in it, in some camera.
+  std::uint8_t* const seen = seen_.data();
+  std::fill(seen_.begin(), seen_.end(), std::uint8_t{0});
+  for (const CameraState& cs : cams_)
+    if (cs.observed)
+      for (std::size_t v = 0; v < voxels; ++v) seen[v] |= cs.surface[v];
   for (std::size_t v = 0; v < voxels; ++v) {
     const std::uint8_t b = acc[v];
     // kFree = 1, kHidden = 2, kForeground = 3, kOutOfView = 0.
@@ -517,15 +688,16 @@ void OcclusionMap::update(double t_s) {
     steps = static_cast<int>(std::ceil(growth_owed_m_ / options_.voxel_m - 1e-9));
     growth_owed_m_ -= steps * options_.voxel_m;
   }
-  // Within a person's reach of a person seen now: the foreground dilated by the reach, within
-  // the box R of the foreground's bounding box grown by the reach (nothing outside it is).
+  // Within a person's reach of a person seen now: within the reach (Euclidean) of the
+  // foreground, inside the box R of the foreground's bounding box grown by the reach (nothing
+  // outside it is).
   int f_lo[3] = {n_[0], n_[1], n_[2]}, f_hi[3] = {-1, -1, -1};
   const std::size_t nx = static_cast<std::size_t>(n_[0]);
   for (int k = 0; k < n_[2]; ++k)
     for (int j = 0; j < n_[1]; ++j) {
       const std::size_t base = (static_cast<std::size_t>(k) * n_[1] + j) * nx;
       int any = 0;
-      for (std::size_t i = 0; i < nx; ++i) any |= (reach[base + i] = fused[base + i] == kForeground ? 1 : 0);
+      for (std::size_t i = 0; i < nx; ++i) any |= (reach[base + i] = fused[base + i] == kForeground && seen[base + i]);
       if (!any) continue;
       int i0 = 0, i1 = n_[0] - 1;
       while (!reach[base + i0]) ++i0;
@@ -543,7 +715,7 @@ void OcclusionMap::update(double t_s) {
       // one voxel), G.
       g_lo[a] = std::max(0, r_lo[a] - steps), g_hi[a] = std::min(n_[a] - 1, r_hi[a] + steps);
     }
-    dilate(reach_, reach_steps_, r_lo, r_hi);
+    withinReach(r_lo, r_hi);
     // Reachable from the previous possible region or the sources at human speed, through
     // space not seen free (one voxel step at a time: what crossed seen space would have been
     // seen there at the frame rate); exact within R (clipping to G loses only what is more

@@ -19,7 +19,10 @@
 //   foreground   not free, and at or behind (x_z + a + free_margin_m >= its depth) a
 //                footprint pixel nearer than its static depth by more than the foreground
 //                tolerance: what may hold a person who is seen; a foreground pixel counts
-//                when 2 of its 8 neighbours are foreground too;
+//                when 2 of its 8 neighbours are foreground too, and a pixel on one of the
+//                frame's depth discontinuities (its return and a 4-neighbour's differ by more
+//                than the tolerance) is none — a time-of-flight camera mixes the two surfaces
+//                there (flying pixels);
 //   static       not free, no foreground and no arm pixel in the footprint, and the voxel's
 //                near side in front of every pixel: the voxel holds the static scene's
 //                measured surface, and a person there would be seen (foreground) — seen, as
@@ -36,7 +39,8 @@
 // the steps taken: beyond that it cannot matter). About 1.5 ms per 512×424 frame over the
 // default box (bench/bench_perception.cpp, BM_OcclusionMapObserve).
 // The static depth of a pixel follows the surface it sees (its first return, then the running
-// mean of returns within the tolerance; a farther return replaces it), so the scene at the
+// mean of returns within the tolerance; a farther return replaces it; a return on a depth
+// discontinuity leaves it as it is), so the scene at the
 // first frame is taken as static (the assumption the unknown-space monitor makes too: the
 // camera sees its normal scene when perception starts).
 //
@@ -45,20 +49,25 @@
 // SOURCE (may hold a person now) if a camera has it as foreground or no camera has it in
 // view; else HIDDEN. Then the occlusion memory, at the frame's time t (human speed v, since the
 // previous update Δt; a person's reach L): the voxels that MAY BE OCCUPIED are
-//   M(t) = S(t) ∪ (H(t) ∩ dilate(F(t), L) ∩ grow(M(t−Δt) ∪ S(t), v·Δt))   (F: foreground)
+//   M(t) = S(t) ∪ (H(t) ∩ near(P(t), L) ∩ grow(M(t−Δt) ∪ S(t), v·Δt))
 // where grow takes ceil(v·Δt / voxel) one-voxel steps through space not seen free at t
 // — what is seen walking into hidden space stays possible there, and the possible region
 // grows at human speed through hidden space, until it is seen again (free); hidden space
 // that nothing could have reached stays clear. And hidden space is possible only within a
-// person's reach L of a person seen now: a hand hidden behind the arm belongs to a body
-// that is seen; when the body leaves, the hand left with it. The assumptions: no person fits
-// ENTIRELY in hidden space farther than L from every seen person — true of the space behind
-// an arm; a hiding place in the box that could hold a whole person (a cabinet, a wall) must
-// be seen by a camera or left out of the box — and nobody reaches into hidden space from out
-// of view (out-of-view space itself is unknown, and the loader refuses cameras that leave the
-// arm's surroundings unseen). Dilations are cubes of whole voxels
-// (ceil(v·Δt / voxel), ceil(L / voxel)), over-approximations of the balls, so conservative;
-// the growth owed is carried, so it is never behind v·t.
+// person's reach L of a person seen now, P(t): the foreground voxels that hold a foreground
+// return's point (the seen surface, not the shadow behind it): a hand hidden
+// behind the arm belongs to a body that is seen; when the body leaves, the hand left with it.
+// The assumptions: no person fits ENTIRELY in hidden space farther than L from every seen
+// person's surface — true of the space behind an arm; not of a person standing wholly in
+// another's shadow from every camera (a cell where people may line up so needs a second
+// camera), nor of a hiding place in the box that could hold a whole person (a cabinet, a wall:
+// it must be seen by a camera or left out of the box) — and nobody reaches into hidden space
+// from out of view (out-of-view space itself is unknown, and the loader refuses cameras that
+// leave the arm's surroundings unseen). near(P, L): the voxels whose centre lies within L
+// plus a voxel's diagonal of the centre of a voxel of P (the exact Euclidean distance
+// transform: any point of the one within L of any point of the other); the growth's steps
+// are cubes of whole voxels (ceil(v·Δt / voxel)), an over-approximation of the ball, so
+// conservative; the growth owed is carried, so it is never behind v·t.
 // Outside the box nothing is modelled: the box is the guarded cell, which people enter through
 // space some camera sees or through space no camera sees (a source).
 //
@@ -131,6 +140,9 @@ class OcclusionMap {
   Eigen::Vector3d centre(int i, int j, int k) const;
   Cell cell(int i, int j, int k) const { return static_cast<Cell>(fused_[index(i, j, k)]); }
   bool possible(int i, int j, int k) const { return possible_[index(i, j, k)] != 0; }
+  // Foreground that holds a foreground return's point (a seen person's surface) in some
+  // camera's latest frame, as of the last update().
+  bool seenSurface(int i, int j, int k) const { return seen_[index(i, j, k)] != 0 && fused_[index(i, j, k)] == kForeground; }
   Cell cameraCell(int camera, int i, int j, int k) const;
 
  private:
@@ -168,7 +180,9 @@ class OcclusionMap {
     std::vector<float> static_depth;         // per pixel: farthest valid return [m], 0 = none yet
     std::vector<std::vector<float>> min_depth;   // pyramid: min depth, 0 = a pixel unmeasured
     std::vector<std::vector<float>> fg_depth;       // pyramid: nearest foreground pixel (inf: none)
+    std::vector<std::uint8_t> surface;              // per voxel: holds a foreground return's point
     std::vector<std::uint8_t> raw_fg;               // per pixel, before the support test
+    std::vector<std::uint8_t> edge;                 // per pixel: a depth discontinuity of this frame
     std::vector<std::vector<std::uint8_t>> any_robot;  // pyramid: any arm pixel
     std::vector<VoxelFootprint> footprints;  // the voxels in view, in voxel order
     std::vector<PixelRect> needed;           // per pyramid level: the block origins read
@@ -182,6 +196,7 @@ class OcclusionMap {
                double max_valid_m);
   void buildPyramids(CameraState& cs, int width, const PixelRect& fg_box, const PixelRect& robot_box);
   void dilate(std::vector<std::uint8_t>& grid, int steps, const int lo[3], const int hi[3]);
+  void withinReach(const int lo[3], const int hi[3]);
 
   bool voxelRange(const Eigen::Vector3d& p, double radius_m, int lo[3], int hi[3]) const;
 
@@ -191,8 +206,13 @@ class OcclusionMap {
   std::vector<std::uint8_t> fused_;      // Cell per voxel
   std::vector<std::uint8_t> possible_;   // memory: may be occupied (1)
   std::vector<std::uint8_t> scratch_, reach_, dilated_;  // dilated_: a dilation's other buffer
+  std::vector<std::uint8_t> seen_;       // a seen person's surface may lie in the voxel (1)
   std::vector<std::uint32_t> window_;     // a dilation's sliding window counts (one row or slice)
-  int reach_steps_ = 0;
+  int reach_steps_ = 0;        // the reach's bound in whole voxels (the box R's margin)
+  float reach2_voxels_ = 0.0f;  // (reach / voxel + √3)², squared voxel units
+  std::vector<float> reach_d2_, line_in_, line_out_;  // the distance transform's buffers
+  std::vector<double> line_z_;
+  std::vector<int> line_v_;
   bool updated_ = false;
   double t_last_s_ = 0.0;
   double growth_owed_m_ = 0.0;
