@@ -30,13 +30,19 @@ foreach(src ${SETIK_TEST_SOURCES})
   if(TARGET setik_cli)
     add_dependencies(${name} setik_cli)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # 15 min a test; the cell sweeps' 200-run tests (SETIK_LONG_CELL_SWEEPS) take up to about
+  # 10 min each on 2 shared cores, so their executable gets 40.
+  set(timeout 900)
+  if(name STREQUAL "test_cell_sweep")
+    set(timeout 2400)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout})
 endforeach()
 
 # The long sweeps, off by default. SETIK_LONG_SWEEPS (on in CI): 200 variants per case study
-# in test_sweep (SweepCaseStudies; 40 without). SETIK_LONG_CELL_SWEEPS: the 200-run
+# in test_sweep (SweepCaseStudies; 40 without). SETIK_LONG_CELL_SWEEPS (on in CI): the 200-run
 # randomized-cell sweeps of both case studies in test_cell_sweep (CellSweepCaseStudies.*Long;
-# about 30 minutes on 2 cores, so not in CI).
+# 8 runs each without).
 option(SETIK_LONG_SWEEPS "Run the 200-variant sweeps of both case studies (test_sweep)" OFF)
 option(SETIK_LONG_CELL_SWEEPS "Add the 200-run randomized-cell sweeps of both case studies (test_cell_sweep)" OFF)
 if(SETIK_LONG_SWEEPS AND TARGET test_sweep)

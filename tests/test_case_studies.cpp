@@ -99,6 +99,14 @@ std::vector<std::size_t> rowsBetween(const RunOutput& r, double t0, double t1) {
 
 const std::vector<std::string> kPoints = {"j2s7s300_joint_4", "j2s7s300_joint_6", "j2s7s300_joint_7"};
 
+// The one acceptance tolerance of both case studies on a control point's distance to its
+// safety threshold [m]: a perceived distance is a minimum over the depth pixels near the
+// point, and with the kinect_v2 profile's noise (σ = 1.5 mm per metre of depth, growing off the
+// image centre and with incidence) that minimum over the hundreds of pixels of a person near a
+// control point lies 2-3 σ below the noise-free one, about 1-2 cm at 2-3 m. The controller
+// acts on that perceived distance, so the true one dips by as much.
+constexpr double kToleranceM = 0.02;
+
 // The person of case study 1 is near from 33 s (starts stepping in) to 55.5 s (back out).
 constexpr double kNearFrom = 33.0, kNearTo = 55.5;
 
@@ -157,10 +165,11 @@ void case1_PersonCloseStopsTheArmShortAndDistancesHold(const RunOutput* run_) {
   const auto rows = rowsBetween(*run_, 38.0, 53.0);
   ASSERT_FALSE(rows.empty());
   for (std::size_t i : rows) ASSERT_GT((*run_)["ee_error_m"][i], 0.02) << "t = " << (*run_)["t_s"][i];
-  // Every control point stays at or above 0.35 m − 1 cm, measured and in truth.
+  // Every control point stays at or above its 0.35 m threshold, within the tolerance,
+  // measured and in truth.
   for (const auto& cp : kPoints) {
-    EXPECT_GE(minFinite((*run_)["cp_" + cp + "_distance_m"]), 0.35 - 0.01) << cp;
-    EXPECT_GE(minFinite((*run_)["cp_" + cp + "_true_distance_m"]), 0.35 - 0.01) << cp;
+    EXPECT_GE(minFinite((*run_)["cp_" + cp + "_distance_m"]), 0.35 - kToleranceM) << cp;
+    EXPECT_GE(minFinite((*run_)["cp_" + cp + "_true_distance_m"]), 0.35 - kToleranceM) << cp;
   }
   // The hand and wrist tasks are the ones that stop it.
   double active7 = 0;
@@ -236,8 +245,8 @@ void case2_DistancesStayAboveThresholdsAndJointsInsideLimits(const RunOutput* ru
   for (const auto& cp : run_->summary["control_points"]) {
     const std::string name = cp["name"];
     const double threshold = cp["safety_threshold_m"].get<double>();
-    EXPECT_GE(minFinite((*run_)["cp_" + name + "_distance_m"]), threshold - 0.02) << name;
-    EXPECT_GE(minFinite((*run_)["cp_" + name + "_true_distance_m"]), threshold - 0.02) << name;
+    EXPECT_GE(minFinite((*run_)["cp_" + name + "_distance_m"]), threshold - kToleranceM) << name;
+    EXPECT_GE(minFinite((*run_)["cp_" + name + "_true_distance_m"]), threshold - kToleranceM) << name;
   }
   for (const auto& j : run_->summary["joints"]) {
     if (j["lower_limit_rad"].is_null()) continue;

@@ -425,7 +425,7 @@ struct ReferenceCamera {
       // tolerance at this pixel's depth.
       const int u = static_cast<int>(p % static_cast<std::size_t>(w)), v = static_cast<int>(p / static_cast<std::size_t>(w));
       bool edge = false;
-      for (const auto [du, dv] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}})
+      for (const auto& [du, dv] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}})
         if (valid && cam.inImage(u + du, v + dv)) {
           const float n = raw.data[cam.index(u + du, v + dv)];
           edge = edge || (isValid(n) && std::abs(d - n) > t0 + t1 * d);

@@ -442,3 +442,31 @@ TEST(ReplayWriter, BadInputIsAnErrorNamingTheColumn) {
   EXPECT_TRUE(std::isnan(arm.at(4.0)[0]));
   EXPECT_FALSE(std::isnan(arm.at(3.0)[0]));
 }
+
+// A URDF with mesh visuals (the official Kinova description): each mesh is drawn as the box of
+// its vertices' bounds, placed at their centre in the link frame — both recomputed here from
+// the vertices.
+TEST(ReplayWriter, MeshVisualsAreTheBoxesOfTheirVertices) {
+  const Scenario sc = loadScenario(SETIK_SOURCE_DIR "/scenarios/case_study_1_kinova_meshes.yaml");
+  const RunLog log = makeLog(jointColumns(sc), 3, [&](const std::string& c, long, double t) {
+    return c == "t_s" ? t : qOf(sc, c, t);
+  });
+  const json d = dataOf(makeReplayHtml(sc, log, RunSummary{}));
+  std::size_t body = 0, meshes = 0;
+  for (const auto& l : sc.model->links()) {
+    for (const Shape& s : l.visual) {
+      ASSERT_LT(body, d["bodies"].size());
+      const json& b = d["bodies"][body++];
+      if (s.type != ShapeType::Mesh) continue;
+      ++meshes;
+      Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+      for (const Eigen::Vector3f& v : s.mesh->vertices()) lo = lo.cwiseMin(v.cast<double>()), hi = hi.cwiseMax(v.cast<double>());
+      EXPECT_EQ(b["shape"], "box");
+      for (int a = 0; a < 3; ++a) EXPECT_NEAR(b["size"][a].get<double>(), hi[a] - lo[a], 2e-5) << l.name;
+      const Eigen::Vector3d centre = s.X_parent_shape * (0.5 * (lo + hi));
+      for (int a = 0; a < 3; ++a) EXPECT_NEAR(b["origin"][a].get<double>(), centre[a], 2e-5) << l.name;
+    }
+  }
+  EXPECT_EQ(body, d["bodies"].size());
+  EXPECT_GT(meshes, 5u);
+}

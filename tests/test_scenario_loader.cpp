@@ -334,3 +334,31 @@ TEST(ScenarioLoader, PerceptionOutlierRejection) {
               HasSubstr("s.yaml: perception.outliers.depth_tolerance_m: must be >= 0"));
   EXPECT_THAT(errorOf(dir, minimal() + "perception: {outliers: {min_neighbors: 2}}\n"), HasSubstr("min_neighbors"));
 }
+
+TEST(ScenarioLoader, PerceptionOcclusionMap) {
+  TempDir dir;
+  // Off by default; every field can be set.
+  EXPECT_FALSE(loadScenario(dir.write("d.yaml", minimal())).perception.occlusion.enabled);
+  const Scenario s = loadScenario(dir.write(
+      "s.yaml", minimal() + "perception: {occlusion: {enabled: true, voxel_m: 0.04, human_speed_mps: 1.6, "
+                            "person_reach_m: 0.7, free_margin_m: 0.01, foreground_tolerance_m: 0.06, "
+                            "foreground_tolerance_per_m: 0.03, box: {min: [-1, -1, -0.4], max: [1, 1, 1.2]}}}\n"));
+  const OcclusionMapOptions& o = s.perception.occlusion;
+  EXPECT_TRUE(o.enabled);
+  EXPECT_DOUBLE_EQ(o.voxel_m, 0.04);
+  EXPECT_DOUBLE_EQ(o.human_speed_mps, 1.6);
+  EXPECT_DOUBLE_EQ(o.person_reach_m, 0.7);
+  EXPECT_DOUBLE_EQ(o.free_margin_m, 0.01);
+  EXPECT_DOUBLE_EQ(o.foreground_tolerance_m, 0.06);
+  EXPECT_DOUBLE_EQ(o.foreground_tolerance_per_m, 0.03);
+  EXPECT_EQ(o.box_max_B, Eigen::Vector3d(1, 1, 1.2));
+  // Errors name the file, the key and the reason.
+  EXPECT_THAT(errorOf(dir, minimal() + "perception: {occlusion: {voxel_m: 0}}\n"),
+              HasSubstr("s.yaml: perception.occlusion.voxel_m: must be within [0.005, 1] m"));
+  EXPECT_THAT(errorOf(dir, minimal() + "perception: {occlusion: {person_reach_m: -0.1}}\n"),
+              HasSubstr("s.yaml: perception.occlusion.person_reach_m: must be finite and >= 0"));
+  EXPECT_THAT(errorOf(dir, minimal() + "perception: {occlusion: {box: {min: [0, 0, 0], max: [1, -1, 1]}}}\n"),
+              HasSubstr("s.yaml: perception.occlusion.box: max must exceed min"));
+  EXPECT_THAT(errorOf(dir, minimal() + "perception: {occlusion: {reach_m: 1}}\n"),
+              HasSubstr("perception.occlusion.reach_m: unknown key"));
+}

@@ -162,10 +162,8 @@ void squaredDistanceLine(const float* f, float* out, int n, int* v, double* z) {
 }
 }  // namespace
 
-void OcclusionMapOptions::validate(const std::string& source) const {
-  auto fail = [&](const char* field, const std::string& reason) {
-    throw Error(source, std::string("occlusion.") + field, reason);
-  };
+void OcclusionMapOptions::validate(const std::string& source, const std::string& field_prefix) const {
+  auto fail = [&](const char* field, const std::string& reason) { throw Error(source, field_prefix + field, reason); };
   if (!(std::isfinite(voxel_m) && voxel_m >= 0.005 && voxel_m <= 1.0)) fail("voxel_m", "must be within [0.005, 1] m");
   if (!box_min_B.allFinite() || !box_max_B.allFinite() || !(box_max_B.array() > box_min_B.array()).all())
     fail("box", "max must exceed min on every axis (finite, metres, base frame)");

@@ -35,22 +35,33 @@ json pose(const Eigen::Isometry3d& X) {
           num(q.x()), num(q.y()), num(q.z()), num(q.w())};
 }
 
-const char* shapeName(ShapeType t) {
-  switch (t) {
-    case ShapeType::Box: return "box";
-    case ShapeType::Sphere: return "sphere";
-    case ShapeType::Cylinder: return "cylinder";
-    case ShapeType::Capsule: return "capsule";
+// A shape's type and dimensions (its pose is given separately). The page draws primitives; a
+// triangle mesh is drawn as its bounding box (bodyJson places the box at the mesh's bounds).
+json shapeJson(const Shape& s) {
+  switch (s.type) {
+    case ShapeType::Box: return {{"shape", "box"}, {"size", vec(s.box_size_m)}};
+    case ShapeType::Sphere: return {{"shape", "sphere"}, {"radius", num(s.radius_m)}};
+    case ShapeType::Cylinder: return {{"shape", "cylinder"}, {"radius", num(s.radius_m)}, {"length", num(s.length_m)}};
+    case ShapeType::Capsule: return {{"shape", "capsule"}, {"radius", num(s.radius_m)}, {"length", num(s.length_m)}};
+    case ShapeType::Mesh: {
+      Eigen::Vector3d lo, hi;
+      s.localBounds(lo, hi);
+      return {{"shape", "box"}, {"size", vec(hi - lo)}};
+    }
   }
-  return "sphere";
+  throw Error(kSource, "shape", "unknown shape type");
 }
 
-// A shape's type and dimensions (its pose is given separately).
-json shapeJson(const Shape& s) {
-  json j = {{"shape", shapeName(s.type)}};
-  if (s.type == ShapeType::Box) j["size"] = vec(s.box_size_m);
-  else j["radius"] = num(s.radius_m);
-  if (s.type == ShapeType::Cylinder || s.type == ShapeType::Capsule) j["length"] = num(s.length_m);
+// A static shape with its pose in its parent frame ("origin"): a mesh's box at its bounds.
+json bodyJson(const Shape& s) {
+  json j = shapeJson(s);
+  Eigen::Isometry3d X = s.X_parent_shape;
+  if (s.type == ShapeType::Mesh) {
+    Eigen::Vector3d lo, hi;
+    s.localBounds(lo, hi);
+    X = X * Eigen::Translation3d(0.5 * (lo + hi));
+  }
+  j["origin"] = pose(X);
   return j;
 }
 
@@ -173,9 +184,8 @@ struct Builder {
     for (int i = 0; i < model.numLinks(); ++i) {
       if (model.link(i).visual.empty()) continue;
       for (const Shape& s : model.link(i).visual) {
-        json b = shapeJson(s);
+        json b = bodyJson(s);
         b["link"] = posed.size();
-        b["origin"] = pose(s.X_parent_shape);
         bodies.push_back(b);
       }
       links.push_back({{"name", model.link(i).name}, {"label", label(model.link(i).name, model.name())}});
@@ -265,9 +275,8 @@ struct Builder {
   void scene() {
     json objects = json::array();
     for (const SceneObject& o : sc.objects) {
-      json j = shapeJson(o.shape);
+      json j = bodyJson(o.shape);
       j["name"] = o.name;
-      j["origin"] = pose(o.shape.X_parent_shape);
       objects.push_back(j);
     }
     data["objects"] = objects;

@@ -698,17 +698,12 @@ PerceptionSpec readPerceptionSpec(YamlReader p) {
       s.occlusion_box_given = true;
     }
     m.human_speed_mps = o.number("human_speed_mps", m.human_speed_mps);
+    m.person_reach_m = o.number("person_reach_m", m.person_reach_m);
     m.free_margin_m = o.number("free_margin_m", m.free_margin_m);
     m.foreground_tolerance_m = o.number("foreground_tolerance_m", m.foreground_tolerance_m);
     m.foreground_tolerance_per_m = o.number("foreground_tolerance_per_m", m.foreground_tolerance_per_m);
     o.finish();
-    try {
-      m.validate();
-    } catch (const Error& e) {
-      const std::string msg = e.what(), rest = msg.substr(msg.find(": ") + 2);
-      const std::string field = rest.substr(0, rest.find(": "));
-      o.fail(field.substr(field.find('.') + 1), rest.substr(rest.find(": ") + 2));
-    }
+    m.validate(o.file(), o.keyPath(""));
   }
   p.finish();
   return s;

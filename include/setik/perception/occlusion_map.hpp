@@ -92,12 +92,12 @@ struct OcclusionMapOptions {
   Eigen::Vector3d box_min_B = Eigen::Vector3d(-1.5, -1.5, -0.5);  // the guarded cell [m, B]
   Eigen::Vector3d box_max_B = Eigen::Vector3d(1.5, 1.5, 1.5);
   double human_speed_mps = 2.0;           // growth of the possible region (ISO 13855 hand speed)
-  double person_reach_m = 0.85;           // hidden space a seen person can reach into (ISO 13855 C)
+  double person_reach_m = 0.85;           // hidden space a seen person's surface can reach into (ISO 13855 C)
   double free_margin_m = 0.02;            // a voxel's far side this much in front of the pixels
   double foreground_tolerance_m = 0.05;   // nearer than the static depth by more: foreground
   double foreground_tolerance_per_m = 0.02;  // plus this per metre of depth
-  // Throws setik::Error(source, "occlusion.<field>", reason).
-  void validate(const std::string& source = "OcclusionMapOptions") const;
+  // Throws setik::Error(source, field_prefix + "<field>", reason).
+  void validate(const std::string& source = "OcclusionMapOptions", const std::string& field_prefix = "occlusion.") const;
 };
 
 class OcclusionMap {
