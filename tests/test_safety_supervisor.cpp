@@ -13,6 +13,7 @@
 #include "setik/control/controller.hpp"
 #include "setik/control/paper_hierarchies.hpp"
 #include "setik/control/safety_supervisor.hpp"
+#include "setik/tasks/joint_limit_task.hpp"
 #include "setik/error.hpp"
 
 namespace setik {
@@ -394,6 +395,58 @@ TEST(SafetySupervisor, StopNeverCrossesAJointLimit) {
   // not trivial: at max_deceleration_rad_s2 the stop would have needed more room than there was
   EXPECT_GT(v_at_stop * v_at_stop / (2 * sc.max_deceleration_rad_s2), 0.08);
   EXPECT_GT(q[1], model->upperLimits()[1] - 0.02);  // and it did travel up to the limit
+}
+
+// With a joint-limit task, a stop ends inside the task's valid set, so that an actuator that
+// follows its command with a first-order lag (20 ms, integrated here) stops short of the
+// position limit too: the joint driven toward its limit, the stop requested 0.15 rad from it.
+TEST(SafetySupervisor, StopWithALaggingActuatorEndsInsideTheLimitTask) {
+  RobotModelPtr model = testing::jaco();
+  ControllerConfig cfg;
+  cfg.control_points = {};
+  JointLimitTaskConfig limit;
+  limit.joint_index = 5;  // joint 6
+  limit.safety_margin_rad = 0.05;
+  limit.epsilon_rad = 0.05;
+  PostureTaskConfig posture;
+  posture.gain_per_s = 50.0;
+  posture.q_desired = testing::jacoHome();
+  posture.q_desired[5] = model->upperLimits()[5] + 1.0;
+  cfg.levels.push_back({"limits", {limit}});
+  cfg.levels.push_back({"posture", {posture}});
+  cfg.acceleration_time_s = 0.0;
+  Controller ctrl(model, cfg);
+  SafetyConfig sc;
+  sc.max_deceleration_rad_s2 = 0.2;  // a long stop, as in StopNeverCrossesAJointLimit
+  SafetySupervisor safety(ctrl, sc);
+  ControlInput in = ctrl.makeInput();
+  ControlOutput out = ctrl.makeOutput();
+  Eigen::VectorXd q = testing::jacoHome(), v = Eigen::VectorXd::Zero(q.size());
+  const double upper = model->upperLimits()[5], tau = 0.02;
+  q[5] = upper - 0.5;
+  double t = 0, v_at_stop = 0, q_max = q[5];
+  bool stop = false;
+  for (int k = 0; k < 400; ++k) {
+    in.time_s = t;
+    in.q = q;
+    if (!stop && q[5] >= upper - 0.15) {
+      stop = true;
+      v_at_stop = v[5];
+    }
+    safety.requestStop(stop);
+    safety.update(ctrl, in, out);
+    // First-order lag, exact over the cycle: the joint's speed → the command, time constant tau.
+    v += (out.qdot - v) * (1.0 - std::exp(-kDt / tau));
+    q += v * kDt;
+    q_max = std::max(q_max, q[5]);
+    t += kDt;
+  }
+  ASSERT_TRUE(stop);
+  // Not trivial: at the bounded deceleration the stop from that speed would need more room
+  // than the 0.10 rad left to the safety threshold.
+  EXPECT_GT(v_at_stop * v_at_stop / (2 * sc.max_deceleration_rad_s2), 0.10);
+  EXPECT_LT(q_max, upper);                                   // the position limit, lag included
+  EXPECT_GT(q_max, upper - limit.safety_margin_rad - 0.02);  // and it went up to the threshold
 }
 
 // A safety task a higher one drives past its safety threshold is a stop: the wrist's and the

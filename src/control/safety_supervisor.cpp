@@ -7,6 +7,7 @@
 
 #include "setik/control/controller.hpp"
 #include "setik/error.hpp"
+#include "setik/tasks/joint_limit_task.hpp"
 #include "setik/tasks/obstacle_task.hpp"
 
 namespace setik {
@@ -76,6 +77,15 @@ SafetySupervisor::SafetySupervisor(const Controller& controller, SafetyConfig co
     set_based_.push_back(set_based ? 1 : 0);
     safety_lower_.push_back(set_based ? controller.task(k).thresholds().safety_lower : -Thresholds::kInf);
     safety_upper_.push_back(set_based ? controller.task(k).thresholds().safety_upper : Thresholds::kInf);
+    // A stop ends inside a joint-limit task's valid set: an actuator's lag carries the joint
+    // on after its command has stopped (by about its speed times the lag), and the margin
+    // between the safety threshold and the position limit takes that, not the limit itself.
+    if (const auto* limit = dynamic_cast<const JointLimitTask*>(&controller.task(k))) {
+      const int j = limit->joint();
+      const Thresholds& th = limit->thresholds();
+      if (std::isfinite(th.safety_lower)) lower_[j] = std::max(lower_[j], th.safety_lower);
+      if (std::isfinite(th.safety_upper)) upper_[j] = std::min(upper_[j], th.safety_upper);
+    }
     if (dynamic_cast<const ObstacleTask*>(&controller.task(k))) {
       obstacle_tasks_.push_back(k);
       obstacle_sigma_m_.push_back(controller.task(k).thresholds().physical_lower);
@@ -120,18 +130,21 @@ void SafetySupervisor::stopStep(const ControlInput& in, ControlOutput& out, doub
   double s = m > 0 ? envelope / m : 0.0;
   // Position-limit guard: never carry a joint across its limit while stopping; decelerate
   // harder when the bounded stop would not end before it (same direction, smaller scale).
+  // In steps of dt, a joint commanded v now and then slowed by a·dt a cycle moves at most
+  // v·dt + v²/(2a) + v·dt/2 (this cycle, then the staircase above the ramp's triangle), so
+  // v must keep that within the room: v <= a·(−1.5·dt + sqrt((1.5·dt)² + 2·room/a)).
   const double a = config_.max_deceleration_rad_s2;
   for (int j = 0; j < n_ && s > 0; ++j) {
     const double v = qdot_last_[j];
     if (v == 0.0 || continuous_[j]) continue;
     const double room = v > 0 ? upper_[j] - in.q[j] : in.q[j] - lower_[j];  // [rad]
     if (!std::isfinite(room)) continue;
-    const double r = room - std::abs(v) * s * dt;  // what is left after this cycle
-    if (r <= 0) {
+    if (room <= 0) {
       s = 0.0;
       break;
     }
-    const double v_ok = std::sqrt(2.0 * a * r);  // speed that stops within r at a
+    const double h = 1.5 * dt;
+    const double v_ok = a * (std::sqrt(h * h + 2.0 * room / a) - h);
     s = std::min(s, v_ok / std::abs(v));
   }
   out.qdot = qdot_last_ * s;

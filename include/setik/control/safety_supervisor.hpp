@@ -30,7 +30,10 @@
 //  4. On a perception fault: stop with bounded deceleration — q̇ = s·q̇_last with the largest
 //     joint speed reduced by at most max_deceleration_rad_s2·dt per cycle (every joint decelerates at
 //     ≤ max_deceleration_rad_s2, the direction is kept); harder only when a joint would otherwise
-//     cross its position limit. Then hold q̇ = 0 until the fault clears. A stop always runs
+//     cross its stop limit: the safety threshold of its joint-limit task where the hierarchy
+//     has one (an actuator's lag carries a joint on a little after its command has stopped;
+//     the task's margin takes that), else its position limit. Then hold q̇ = 0 until the
+//     fault clears. A stop always runs
 //     to zero before resuming. Resume: the controller's command scaled uniformly so that its
 //     largest joint speed grows by at most max_acceleration_rad_s2·dt per cycle (a positive uniform
 //     scale keeps the set-based decisions valid). After a refused cycle the same ramp applies.
@@ -99,7 +102,7 @@ class SafetySupervisor {
   SafetyConfig config_;
   int n_ = 0;
   int num_points_ = 0;
-  Eigen::VectorXd qdot_max_, lower_, upper_;
+  Eigen::VectorXd qdot_max_, lower_, upper_;  // lower_/upper_: the stop limits (see 4. above)
   Eigen::Array<bool, Eigen::Dynamic, 1> continuous_;
   std::vector<int> obstacle_tasks_;      // indices of the controller's obstacle tasks
   std::vector<double> obstacle_sigma_m_; // their physical distances σ_m [m]
