@@ -46,39 +46,17 @@ void min4(const float* a, const float* b, const float* c, const float* d, float*
   for (; x < n; ++x) out[x] = std::min(std::min(a[x], b[x]), std::min(c[x], d[x]));
 }
 
-// One axis of a cube dilation of a 0/1 grid, for the axes whose lines cross rows of `len`
-// contiguous voxels `stride` apart (y within a z slice, z across slices): out row r = 1 where
-// any of the rows r − steps … r + steps (within 0 … n − 1) has a 1, from a sliding window's
-// counts.
-void dilateRows(const std::uint8_t* in, std::uint8_t* out, int n, int len, std::size_t stride, int steps,
-                std::uint32_t* count) {
+// One axis of a one-voxel dilation of a 0/1 grid, for the axes whose lines cross rows of `len`
+// contiguous voxels `stride` apart (y within a z slice, z across slices): out row r = the OR of
+// rows r − 1, r, r + 1 (within 0 … n − 1).
+void dilateRows(const std::uint8_t* in, std::uint8_t* out, int n, int len, std::size_t stride) {
   const std::size_t L = static_cast<std::size_t>(len);
-  if (steps == 1) {  // one step: the OR of the rows either side
-    for (int r = 0; r < n; ++r) {
-      const std::uint8_t* m = in + static_cast<std::size_t>(r) * stride;
-      const std::uint8_t* a = r > 0 ? m - stride : m;
-      const std::uint8_t* b = r + 1 < n ? m + stride : m;
-      std::uint8_t* o = out + static_cast<std::size_t>(r) * stride;
-      for (std::size_t x = 0; x < L; ++x) o[x] = a[x] | m[x] | b[x];
-    }
-    return;
-  }
-  std::fill(count, count + L, 0u);
-  for (int r = 0; r <= std::min(steps, n - 1); ++r) {
-    const std::uint8_t* add = in + static_cast<std::size_t>(r) * stride;
-    for (std::size_t x = 0; x < L; ++x) count[x] += add[x];
-  }
   for (int r = 0; r < n; ++r) {
+    const std::uint8_t* m = in + static_cast<std::size_t>(r) * stride;
+    const std::uint8_t* a = r > 0 ? m - stride : m;
+    const std::uint8_t* b = r + 1 < n ? m + stride : m;
     std::uint8_t* o = out + static_cast<std::size_t>(r) * stride;
-    for (std::size_t x = 0; x < L; ++x) o[x] = count[x] != 0u ? 1 : 0;
-    if (r + steps + 1 < n) {
-      const std::uint8_t* add = in + static_cast<std::size_t>(r + steps + 1) * stride;
-      for (std::size_t x = 0; x < L; ++x) count[x] += add[x];
-    }
-    if (r - steps >= 0) {
-      const std::uint8_t* sub = in + static_cast<std::size_t>(r - steps) * stride;
-      for (std::size_t x = 0; x < L; ++x) count[x] -= sub[x];
-    }
+    for (std::size_t x = 0; x < L; ++x) o[x] = a[x] | m[x] | b[x];
   }
 }
 // edge[p] = 1 where pixel p's return and a 4-neighbour's (both valid: in (lo, hi]) differ by
@@ -197,7 +175,6 @@ OcclusionMap::OcclusionMap(OcclusionMapOptions options, int cameras) : options_(
   reach_.assign(voxels, 0);
   dilated_.assign(voxels, 0);
   seen_.assign(voxels, 0);
-  window_.assign(static_cast<std::size_t>(n_[0]) * n_[1], 0u);
   // A person's part anywhere in a foreground voxel, a point it reaches anywhere in a hidden
   // voxel: their centres lie within the reach plus a voxel's diagonal.
   const double reach_voxels = options_.person_reach_m / options_.voxel_m + std::sqrt(3.0);
@@ -566,14 +543,12 @@ void OcclusionMap::observe(int camera, const CameraModel& cam, const Eigen::Isom
   }
 }
 
-// Cube dilation of the 0/1 `grid` by `steps` voxels on every axis within the voxel box
-// [lo, hi] (inclusive; the dilation is clipped to it, and the grid outside it is left as it
-// is). Separable: along x each line's sliding window count, along y and z whole rows at once.
-void OcclusionMap::dilate(std::vector<std::uint8_t>& grid, int steps, const int lo[3], const int hi[3]) {
-  if (steps <= 0) return;
+// One-voxel cube dilation (26 neighbours) of the 0/1 `grid` within the voxel box [lo, hi]
+// (inclusive; the dilation is clipped to it, and the grid outside it is left as it is).
+// Separable: along x each line, along y and z whole rows at once.
+void OcclusionMap::dilateOnce(std::vector<std::uint8_t>& grid, const int lo[3], const int hi[3]) {
   const int mx = hi[0] - lo[0] + 1, my = hi[1] - lo[1] + 1, mz = hi[2] - lo[2] + 1;
   if (mx <= 0 || my <= 0 || mz <= 0) return;
-  const int sx = std::min(steps, mx - 1), sy = std::min(steps, my - 1), sz = std::min(steps, mz - 1);
   const std::size_t nx = static_cast<std::size_t>(n_[0]), slice = nx * static_cast<std::size_t>(n_[1]);
   std::uint8_t* g = grid.data();
   std::uint8_t* t = dilated_.data();
@@ -582,27 +557,21 @@ void OcclusionMap::dilate(std::vector<std::uint8_t>& grid, int steps, const int 
       const std::size_t base = static_cast<std::size_t>(k) * slice + static_cast<std::size_t>(j) * nx + lo[0];
       const std::uint8_t* in = g + base;
       std::uint8_t* out = t + base;
-      if (sx == 1) {  // one step: the OR of the two neighbours
-        out[0] = in[0] | in[1];
-        for (int c = 1; c + 1 < mx; ++c) out[c] = in[c - 1] | in[c] | in[c + 1];
-        out[mx - 1] = in[mx - 2] | in[mx - 1];
+      if (mx == 1) {
+        out[0] = in[0];
         continue;
       }
-      int count = 0;
-      for (int c = 0; c <= sx; ++c) count += in[c];
-      for (int c = 0; c < mx; ++c) {
-        out[c] = count > 0 ? 1 : 0;
-        if (c + sx + 1 < mx) count += in[c + sx + 1];
-        if (c - sx >= 0) count -= in[c - sx];
-      }
+      out[0] = in[0] | in[1];
+      for (int c = 1; c + 1 < mx; ++c) out[c] = in[c - 1] | in[c] | in[c + 1];
+      out[mx - 1] = in[mx - 2] | in[mx - 1];
     }
   for (int k = lo[2]; k <= hi[2]; ++k) {
     const std::size_t base = static_cast<std::size_t>(k) * slice + static_cast<std::size_t>(lo[1]) * nx + lo[0];
-    dilateRows(t + base, g + base, my, mx, nx, sy, window_.data());
+    dilateRows(t + base, g + base, my, mx, nx);
   }
   for (int j = lo[1]; j <= hi[1]; ++j) {
     const std::size_t base = static_cast<std::size_t>(lo[2]) * slice + static_cast<std::size_t>(j) * nx + lo[0];
-    dilateRows(g + base, t + base, mz, mx, slice, sz, window_.data());
+    dilateRows(g + base, t + base, mz, mx, slice);
     for (int k = 0; k < mz; ++k) std::copy_n(t + base + k * slice, mx, g + base + k * slice);
   }
 }
@@ -727,7 +696,7 @@ void OcclusionMap::update(double t_s) {
         }
       }
     for (int s = 0; s < steps; ++s) {
-      dilate(scratch_, 1, g_lo, g_hi);
+      dilateOnce(scratch_, g_lo, g_hi);
       for (int k = g_lo[2]; k <= g_hi[2]; ++k)
         for (int j = g_lo[1]; j <= g_hi[1]; ++j) {
           const std::size_t base = (static_cast<std::size_t>(k) * n_[1] + j) * nx;

@@ -195,7 +195,7 @@ class OcclusionMap {
   void project(CameraState& cs, const CameraModel& camera_model, const Eigen::Isometry3d& X_BC, double min_valid_m,
                double max_valid_m);
   void buildPyramids(CameraState& cs, int width, const PixelRect& fg_box, const PixelRect& robot_box);
-  void dilate(std::vector<std::uint8_t>& grid, int steps, const int lo[3], const int hi[3]);
+  void dilateOnce(std::vector<std::uint8_t>& grid, const int lo[3], const int hi[3]);
   void withinReach(const int lo[3], const int hi[3]);
 
   bool voxelRange(const Eigen::Vector3d& p, double radius_m, int lo[3], int hi[3]) const;
@@ -207,7 +207,6 @@ class OcclusionMap {
   std::vector<std::uint8_t> possible_;   // memory: may be occupied (1)
   std::vector<std::uint8_t> scratch_, reach_, dilated_;  // dilated_: a dilation's other buffer
   std::vector<std::uint8_t> seen_;       // a seen person's surface may lie in the voxel (1)
-  std::vector<std::uint32_t> window_;     // a dilation's sliding window counts (one row or slice)
   int reach_steps_ = 0;        // the reach's bound in whole voxels (the box R's margin)
   float reach2_voxels_ = 0.0f;  // (reach / voxel + √3)², squared voxel units
   std::vector<float> reach_d2_, line_in_, line_out_;  // the distance transform's buffers
