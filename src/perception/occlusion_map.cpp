@@ -576,9 +576,9 @@ void OcclusionMap::dilateOnce(std::vector<std::uint8_t>& grid, const int lo[3], 
   }
 }
 
-// reach_ (1 on the foreground) := 1 where a voxel's centre lies within the reach (plus a
-// voxel's diagonal) of a foreground voxel's centre, within the voxel box [lo, hi] (which holds
-// every foreground voxel and every voxel so near one): the exact Euclidean distance transform,
+// reach_ (1 on the seen surface) := 1 where a voxel's centre lies within the reach (plus a
+// voxel's diagonal) of a seen-surface voxel's centre, within the voxel box [lo, hi] (which holds
+// every such voxel and every voxel so near one): the exact Euclidean distance transform,
 // separable — per line along x, then y, then z, the squared distance over the lines before.
 void OcclusionMap::withinReach(const int lo[3], const int hi[3]) {
   constexpr float inf = std::numeric_limits<float>::infinity();
@@ -655,9 +655,8 @@ void OcclusionMap::update(double t_s) {
     steps = static_cast<int>(std::ceil(growth_owed_m_ / options_.voxel_m - 1e-9));
     growth_owed_m_ -= steps * options_.voxel_m;
   }
-  // Within a person's reach of a person seen now: within the reach (Euclidean) of the
-  // foreground, inside the box R of the foreground's bounding box grown by the reach (nothing
-  // outside it is).
+  // Within a person's reach of a person seen now: within the reach (Euclidean) of the seen
+  // surface, inside the box R of its bounding box grown by the reach (nothing outside it is).
   int f_lo[3] = {n_[0], n_[1], n_[2]}, f_hi[3] = {-1, -1, -1};
   const std::size_t nx = static_cast<std::size_t>(n_[0]);
   for (int k = 0; k < n_[2]; ++k)
