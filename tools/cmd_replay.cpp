@@ -42,9 +42,14 @@ void replay(const ReplayArgs& args) {
   std::printf("%s: %.1f s, %ld control cycles, %ld frames perceived (%ld skipped), replayed in %.2f s\n",
               args.bag.c_str(), r.summary.duration_s, c.cycles, r.frames_perceived, r.frames_skipped, r.summary.wall_time_s);
   std::printf("  configuration: %s\n", r.config_source.c_str());
-  if (c.compared > 0)
-    std::printf("  commands vs recorded: %ld of %ld cycles within %g rad/s, max difference %.3g rad/s\n", c.matching,
-                c.compared, c.tolerance_rad_s, c.max_abs_difference_rad_s);
+  if (c.compared > 0) {
+    char first[64] = "";
+    if (c.first_mismatch_s >= 0) std::snprintf(first, sizeof first, ", first beyond it at %.2f s", c.first_mismatch_s);
+    std::printf("  commands vs recorded: %ld of %ld cycles within %g rad/s, max difference %.3g rad/s%s\n", c.matching,
+                c.compared, c.tolerance_rad_s, c.max_abs_difference_rad_s, first);
+  }
+  if (r.frames_missing > 0)
+    std::printf("  %ld frame(s) the node perceived are not in the bag\n", r.frames_missing);
   printRunReport(r.summary, /*judged=*/false);
   {
     nlohmann::json j = {{"bag", args.bag},
@@ -54,6 +59,8 @@ void replay(const ReplayArgs& args) {
                         {"matching_fraction", c.compared ? static_cast<double>(c.matching) / static_cast<double>(c.compared) : 0.0},
                         {"max_abs_difference_rad_s", c.max_abs_difference_rad_s},
                         {"tolerance_rad_s", c.tolerance_rad_s},
+                        {"first_mismatch_s", c.first_mismatch_s >= 0 ? nlohmann::json(c.first_mismatch_s) : nlohmann::json()},
+                        {"frames_missing", r.frames_missing},
                         {"frames_perceived", r.frames_perceived},
                         {"frames_skipped", r.frames_skipped}};
     std::ofstream f(args.out + "/replay.json");

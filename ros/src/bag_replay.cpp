@@ -19,6 +19,7 @@
 #include <deque>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "conversions.hpp"
@@ -80,7 +81,9 @@ class Replayer {
     online::LivePerception perception(config_, static_cast<int>(session_.cameras.size()));
     online::JointStateHistory history(*config_.model, 1024);
     JointStateMap jsmap(*config_.model);
-    tf2::BufferCore tf(ros::Duration(60.0));
+    // With a status topic every transform is read up front (a frame's pose is looked up at its
+    // capture time, whenever the recorder received the frame), so the buffer spans the bag.
+    tf2::BufferCore tf(ros::Duration(has_status_ ? bagSpan() + 10.0 : 60.0));
     Kinematics kin(config_.model);
     const std::vector<int> command_order = jointOrder(*config_.model, session_.command_joints, path_ + ": command_joints");
 
@@ -94,53 +97,77 @@ class Replayer {
     for (const auto& cp : config_.controller.control_points) point_names.push_back(cp.name);
     std::vector<double> perception_ms;
     double closest_best = kInf;
-    std::vector<std::optional<online::CameraIntrinsics>> intrinsics(session_.cameras.size());
-    std::deque<PendingFrame> pending;
     Eigen::VectorXd q = Eigen::VectorXd::Zero(config_.model->dof()), q_capture = q;
     auto rel = [&](const ros::Time& t) { return (t - epoch_).toSec(); };
 
-    // Perceive every pending frame captured at or before `limit` [s].
-    auto perceivePending = [&](double limit) {
-      while (!pending.empty() && pending.front().frame.capture_time_s <= limit) {
-        PendingFrame& p = pending.front();
-        const auto c = static_cast<std::size_t>(p.camera);
-        const CameraSession& cs = session_.cameras[c];
-        Eigen::Isometry3d X_BC = cs.X_BC;
-        bool ok = intrinsics[c].has_value();
-        if (ok && cs.from_tf) {
-          try {
-            X_BC = toIsometry(tf.lookupTransform(config_.model->baseLink(), p.frame_id, p.stamp).transform);
+    // One frame of camera c through the perception, at the joint state the history gives for its
+    // capture time; false (counted as skipped) without intrinsics, camera pose or joint state.
+    auto perceiveFrame = [&](const PendingFrame& p, const std::optional<online::CameraIntrinsics>& intrinsics) {
+      const auto c = static_cast<std::size_t>(p.camera);
+      const CameraSession& cs = session_.cameras[c];
+      Eigen::Isometry3d X_BC = cs.X_BC;
+      bool ok = intrinsics.has_value();
+      if (ok && cs.from_tf) {
+        try {
+          X_BC = toIsometry(tf.lookupTransform(config_.model->baseLink(), p.frame_id, p.stamp).transform);
+        } catch (const tf2::TransformException&) {
+          try {  // a static camera: its latest transform
+            X_BC = toIsometry(tf.lookupTransform(config_.model->baseLink(), p.frame_id, ros::Time(0)).transform);
           } catch (const tf2::TransformException&) {
-            try {  // a static camera: its latest transform
-              X_BC = toIsometry(tf.lookupTransform(config_.model->baseLink(), p.frame_id, ros::Time(0)).transform);
-            } catch (const tf2::TransformException&) {
-              ok = false;
-            }
+            ok = false;
           }
         }
-        if (ok) {
-          const auto t0 = Clock::now();
-          perception.setCamera(p.camera, *intrinsics[c], X_BC, cs.max_range_m);
-          ok = online::LivePerception::lookup(history, p.frame.capture_time_s, session_.joint_state_timeout_s, q_capture) &&
-               perception.perceiveAt(p.camera, p.frame, q_capture) == online::FrameOutcome::Perceived;
-          if (ok) perception_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-        }
-        if (ok) {
-          ++result.frames_perceived;
-          loop.setObstacles(perception.obstacles());
-          for (const PointDistance& r : perception.sensor(p.camera)->results())
-            if (r.found && r.distance_m < closest_best) {
-              closest_best = r.distance_m;
-              sim::captureClosestFrame(*perception.sensor(p.camera), p.camera, p.frame.capture_time_s, point_names,
-                                       result.closest);
-              result.summary.closest_approach_s = p.frame.capture_time_s;
-              break;
-            }
-        } else {
-          ++result.frames_skipped;
-        }
-        pending.pop_front();
       }
+      if (ok) {
+        const auto t0 = Clock::now();
+        perception.setCamera(p.camera, *intrinsics, X_BC, cs.max_range_m);
+        ok = online::LivePerception::lookup(history, p.frame.capture_time_s, session_.joint_state_timeout_s, q_capture) &&
+             perception.perceiveAt(p.camera, p.frame, q_capture) == online::FrameOutcome::Perceived;
+        if (ok) perception_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      }
+      if (!ok) {
+        ++result.frames_skipped;
+        return false;
+      }
+      ++result.frames_perceived;
+      loop.setObstacles(perception.obstacles());
+      for (const PointDistance& r : perception.sensor(p.camera)->results())
+        if (r.found && r.distance_m < closest_best) {
+          closest_best = r.distance_m;
+          sim::captureClosestFrame(*perception.sensor(p.camera), p.camera, p.frame.capture_time_s, point_names, result.closest);
+          result.summary.closest_approach_s = p.frame.capture_time_s;
+          break;
+        }
+      return true;
+    };
+    auto toFrame = [&](std::size_t c, const sensor_msgs::Image& img, PendingFrame& p) {
+      p.camera = static_cast<int>(c);
+      try {
+        depthFromImage(img, p.frame.depth);
+      } catch (const Error&) {
+        return false;
+      }
+      p.frame.capture_time_s = rel(img.header.stamp);
+      p.frame.sequence = img.header.seq;
+      p.frame_id = img.header.frame_id;
+      p.stamp = img.header.stamp;
+      return true;
+    };
+
+    // The operator inputs the node applied before a recorded cycle (setik_msgs/Status INPUT_*).
+    auto applyInputs = [&](const setik_msgs::Status& s) {
+      if (s.inputs_applied & setik_msgs::Status::INPUT_TARGET) {
+        const auto& p = s.input_target;
+        const auto& o = s.input_orientation;
+        std::optional<Eigen::Quaterniond> R;
+        if (o[0] != 0.0 || o[1] != 0.0 || o[2] != 0.0 || o[3] != 0.0) R = Eigen::Quaterniond(o[0], o[1], o[2], o[3]);
+        loop.setTarget(Eigen::Vector3d(p[0], p[1], p[2]), R);
+      }
+      const auto& tw = s.input_twist;
+      if (s.inputs_applied & setik_msgs::Status::INPUT_TWIST)
+        loop.setTwist(rel(s.input_stamp), Eigen::Vector3d(tw[0], tw[1], tw[2]), Eigen::Vector3d(tw[3], tw[4], tw[5]));
+      if ((s.inputs_applied & setik_msgs::Status::INPUT_JOG) && s.input_jog.size() == static_cast<std::size_t>(q.size()))
+        loop.setJointJog(rel(s.input_stamp), Eigen::Map<const Eigen::VectorXd>(s.input_jog.data(), q.size()));
     };
 
     sim::Separation no_truth;
@@ -154,6 +181,7 @@ class Replayer {
           for (Eigen::Index j = 0; j < q.size(); ++j) q[j] = recorded->joint_positions[static_cast<std::size_t>(j)];
           loop.setJointState(rel(recorded->joint_state_stamp), q);
         }
+        applyInputs(*recorded);
         loop.requestStop((recorded->safety_reasons & safety_reason::kStopRequested) &&
                          recorded->safety_state == setik_msgs::Status::REFUSED);
       }
@@ -165,7 +193,8 @@ class Replayer {
         for (Eigen::Index j = 0; j < out.qdot.size(); ++j)
           d = std::max(d, std::abs(out.qdot[j] - recorded->command[static_cast<std::size_t>(j)]));
         ++result.comparison.compared;
-        result.comparison.matching += d <= options_.tolerance_rad_s;
+        if (d <= options_.tolerance_rad_s) ++result.comparison.matching;
+        else if (result.comparison.first_mismatch_s < 0) result.comparison.first_mismatch_s = t;
         result.comparison.max_abs_difference_rad_s = std::max(result.comparison.max_abs_difference_rad_s, d);
       }
       if (!loop.hasJointState()) return;  // before the robot's first state: nothing to log or judge
@@ -193,99 +222,157 @@ class Replayer {
         options_.progress(std::min(1.0, static_cast<double>(result.comparison.cycles) / static_cast<double>(expected_cycles_)));
     };
 
-    std::vector<std::string> topics = {session_.joint_state_topic, "/tf", "/tf_static"};
-    for (const auto& c : session_.cameras) {
-      topics.push_back(c.depth_topic);
-      topics.push_back(c.info_topic);
-    }
-    for (const auto* t : {&session_.goal_topic, &session_.goal_pose_topic, &session_.twist_topic, &session_.jog_topic})
-      if (!t->empty()) topics.push_back(*t);
-    if (has_status_) topics.push_back(session_.status_topic);
-    double next_cycle = 0.0;  // without status: cycles at the control rate from the epoch
     double last_t = 0.0;
-    rosbag::View view(bag_, rosbag::TopicQuery(topics));
-    for (const rosbag::MessageInstance& m : view) {
-      const std::string& topic = m.getTopic();
-      const double now = rel(m.getTime());
-      if (!has_status_) {
+    if (has_status_) {
+      // The recorded cycles, each with the frames its status names: camera c's frame captured
+      // at camera_stamps[c], perceived at the joint state the node looked up for it.
+      loadTf(tf);
+      const auto states = jointStates(jsmap);
+      std::size_t next_state = 0;
+      auto push = [&] {
+        history.push(states[next_state].first, states[next_state].second);
+        ++next_state;
+      };
+      // The node's history at a frame's lookup: the states up to the capture time, and the one
+      // after it unless it came later than the node waited for it.
+      auto statesFor = [&](double capture_s) {
+        while (next_state < states.size() && states[next_state].first <= capture_s) push();
+        if (next_state < states.size() &&
+            states[next_state].first <= capture_s + session_.joint_state_timeout_s + online::LivePerception::kStateWaitS)
+          push();
+      };
+      struct FrameFeed {
+        std::unique_ptr<rosbag::View> frames;
+        rosbag::View::iterator next;
+        std::vector<std::pair<ros::Time, online::CameraIntrinsics>> infos;  // (bag time, intrinsics)
+        ros::Time perceived;  // the newest frame perceived
+      };
+      std::vector<FrameFeed> feeds(session_.cameras.size());
+      long images = 0;
+      for (std::size_t c = 0; c < feeds.size(); ++c) {
+        feeds[c].frames = std::make_unique<rosbag::View>(bag_, rosbag::TopicQuery(session_.cameras[c].depth_topic));
+        feeds[c].next = feeds[c].frames->begin();
+        images += static_cast<long>(feeds[c].frames->size());
+        feeds[c].infos = cameraInfos(session_.cameras[c].info_topic);
+      }
+      // Camera c's frame captured at `stamp`, skipping the earlier ones (the node did not perceive them).
+      auto perceiveNamed = [&](std::size_t c, const ros::Time& stamp) {
+        FrameFeed& f = feeds[c];
+        for (; f.next != f.frames->end(); ++f.next) {
+          const auto img = f.next->instantiate<sensor_msgs::Image>();
+          if (!img) continue;
+          const double ahead_s = (img->header.stamp - stamp).toSec();
+          if (ahead_s < -1e-6) continue;
+          if (ahead_s > 1e-6) break;
+          PendingFrame p;
+          const ros::Time received = f.next->getTime();
+          ++f.next;
+          if (!toFrame(c, *img, p)) return false;
+          std::optional<online::CameraIntrinsics> in;
+          for (const auto& [t, i] : f.infos)
+            if (!in || t <= received) in = i;  // the newest at the frame's arrival, else the first
+          statesFor(p.frame.capture_time_s);
+          perceiveFrame(p, in);
+          return true;
+        }
+        ++result.frames_missing;
+        return false;
+      };
+      rosbag::View view(bag_, rosbag::TopicQuery(session_.status_topic));
+      for (const rosbag::MessageInstance& m : view) {
+        const auto s = m.instantiate<setik_msgs::Status>();
+        if (!s) throw Error(path_, session_.status_topic, "is not setik_msgs/Status (or another version of it)");
+        if (s->camera_stamps.size() == feeds.size())
+          for (std::size_t c = 0; c < feeds.size(); ++c)
+            if (const ros::Time& stamp = s->camera_stamps[c]; !stamp.isZero() && stamp > feeds[c].perceived) {
+              feeds[c].perceived = stamp;
+              perceiveNamed(c, stamp);
+            }
+        last_t = rel(cycleTime(*s));
+        cycle(last_t, s.get());
+      }
+      result.frames_skipped = images - result.frames_perceived;
+    } else {
+      // No status: cycles at the control rate, the topics as the recorder received them.
+      std::vector<std::optional<online::CameraIntrinsics>> intrinsics(session_.cameras.size());
+      std::deque<PendingFrame> pending;
+      auto perceivePending = [&](double limit) {
+        for (; !pending.empty() && pending.front().frame.capture_time_s <= limit; pending.pop_front())
+          perceiveFrame(pending.front(), intrinsics[static_cast<std::size_t>(pending.front().camera)]);
+      };
+      std::vector<std::string> topics = {session_.joint_state_topic, "/tf", "/tf_static"};
+      for (const auto& c : session_.cameras) {
+        topics.push_back(c.depth_topic);
+        topics.push_back(c.info_topic);
+      }
+      for (const auto* t : {&session_.goal_topic, &session_.goal_pose_topic, &session_.twist_topic, &session_.jog_topic})
+        if (!t->empty()) topics.push_back(*t);
+      double next_cycle = 0.0;
+      rosbag::View view(bag_, rosbag::TopicQuery(topics));
+      for (const rosbag::MessageInstance& m : view) {
+        const std::string& topic = m.getTopic();
+        const double now = rel(m.getTime());
         perceivePending(now);
         while (next_cycle <= now) {
           cycle(next_cycle, nullptr);
           last_t = next_cycle;
           next_cycle += period;
         }
-      }
-      if (topic == session_.status_topic) {
-        const auto s = m.instantiate<setik_msgs::Status>();
-        if (!s) throw Error(path_, topic, "is not setik_msgs/Status (or another version of it)");
-        perceivePending(s->perception_stamp.isZero() ? -kInf : rel(s->perception_stamp));
-        last_t = rel(cycleTime(*s));
-        cycle(last_t, s.get());
-      } else if (topic == session_.joint_state_topic) {
-        const auto js = m.instantiate<sensor_msgs::JointState>();
-        if (!js || !jsmap.read(*js, q_capture)) continue;
-        const double t = rel(js->header.stamp.isZero() ? m.getTime() : js->header.stamp);
-        history.push(t, q_capture);
-        if (!has_status_) loop.setJointState(t, q_capture);
-      } else if (topic == "/tf" || topic == "/tf_static") {
-        const auto tfm = m.instantiate<tf2_msgs::TFMessage>();
-        if (!tfm) continue;
-        for (const auto& t : tfm->transforms) tf.setTransform(t, "bag", topic == "/tf_static");
-      } else if (topic == session_.goal_topic) {
-        if (const auto g = m.instantiate<geometry_msgs::PointStamped>()) {
-          Eigen::Isometry3d X;
-          if (toBase(tf, g->header.frame_id, X)) loop.setTarget(X * Eigen::Vector3d(g->point.x, g->point.y, g->point.z));
-        }
-      } else if (topic == session_.goal_pose_topic) {
-        if (const auto g = m.instantiate<geometry_msgs::PoseStamped>()) {
-          Eigen::Isometry3d X;
-          const auto& p = g->pose;
-          if (toBase(tf, g->header.frame_id, X))
-            loop.setTarget(X * Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
-                           Eigen::Quaterniond(X.linear()) *
-                               Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z));
-        }
-      } else if (topic == session_.twist_topic) {
-        if (const auto tw = m.instantiate<geometry_msgs::TwistStamped>()) {
-          Eigen::Vector3d v(tw->twist.linear.x, tw->twist.linear.y, tw->twist.linear.z);
-          Eigen::Vector3d w(tw->twist.angular.x, tw->twist.angular.y, tw->twist.angular.z);
-          Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-          if (tw->header.frame_id == config_.model->tipLink()) X.linear() = loop.controller().kinematics().X_B_tip().linear();
-          else if (!toBase(tf, tw->header.frame_id, X)) continue;
-          loop.setTwist(now, X.linear() * v, X.linear() * w);
-        }
-      } else if (topic == session_.jog_topic) {
-        if (const auto jog = m.instantiate<std_msgs::Float64MultiArray>(); jog && jog->data.size() == command_order.size()) {
-          Eigen::VectorXd qdot = Eigen::VectorXd::Zero(config_.model->dof());
-          for (std::size_t k = 0; k < command_order.size(); ++k) qdot[command_order[k]] = jog->data[k];
-          loop.setJointJog(now, qdot);
-        }
-      } else {
-        for (std::size_t c = 0; c < session_.cameras.size(); ++c) {
-          if (topic == session_.cameras[c].info_topic) {
-            if (const auto info = m.instantiate<sensor_msgs::CameraInfo>()) {
-              try {
-                intrinsics[c] = intrinsicsFromCameraInfo(*info);
-              } catch (const Error&) {
-                intrinsics[c].reset();
+        if (topic == session_.joint_state_topic) {
+          const auto js = m.instantiate<sensor_msgs::JointState>();
+          if (!js || !jsmap.read(*js, q_capture)) continue;
+          const double t = rel(js->header.stamp.isZero() ? m.getTime() : js->header.stamp);
+          history.push(t, q_capture);
+          loop.setJointState(t, q_capture);
+        } else if (topic == "/tf" || topic == "/tf_static") {
+          const auto tfm = m.instantiate<tf2_msgs::TFMessage>();
+          if (!tfm) continue;
+          for (const auto& t : tfm->transforms) tf.setTransform(t, "bag", topic == "/tf_static");
+        } else if (topic == session_.goal_topic) {
+          if (const auto g = m.instantiate<geometry_msgs::PointStamped>()) {
+            Eigen::Isometry3d X;
+            if (toBase(tf, g->header.frame_id, X)) loop.setTarget(X * Eigen::Vector3d(g->point.x, g->point.y, g->point.z));
+          }
+        } else if (topic == session_.goal_pose_topic) {
+          if (const auto g = m.instantiate<geometry_msgs::PoseStamped>()) {
+            Eigen::Isometry3d X;
+            const auto& p = g->pose;
+            if (toBase(tf, g->header.frame_id, X))
+              loop.setTarget(X * Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
+                             Eigen::Quaterniond(X.linear()) *
+                                 Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z));
+          }
+        } else if (topic == session_.twist_topic) {
+          if (const auto tw = m.instantiate<geometry_msgs::TwistStamped>()) {
+            Eigen::Vector3d v(tw->twist.linear.x, tw->twist.linear.y, tw->twist.linear.z);
+            Eigen::Vector3d w(tw->twist.angular.x, tw->twist.angular.y, tw->twist.angular.z);
+            Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+            if (tw->header.frame_id == config_.model->tipLink()) X.linear() = loop.controller().kinematics().X_B_tip().linear();
+            else if (!toBase(tf, tw->header.frame_id, X)) continue;
+            loop.setTwist(now, X.linear() * v, X.linear() * w);
+          }
+        } else if (topic == session_.jog_topic) {
+          if (const auto jog = m.instantiate<std_msgs::Float64MultiArray>(); jog && jog->data.size() == command_order.size()) {
+            Eigen::VectorXd qdot = Eigen::VectorXd::Zero(config_.model->dof());
+            for (std::size_t k = 0; k < command_order.size(); ++k) qdot[command_order[k]] = jog->data[k];
+            loop.setJointJog(now, qdot);
+          }
+        } else {
+          for (std::size_t c = 0; c < session_.cameras.size(); ++c) {
+            if (topic == session_.cameras[c].info_topic) {
+              if (const auto info = m.instantiate<sensor_msgs::CameraInfo>()) {
+                try {
+                  intrinsics[c] = intrinsicsFromCameraInfo(*info);
+                } catch (const Error&) {
+                  intrinsics[c].reset();
+                }
               }
+            } else if (topic == session_.cameras[c].depth_topic) {
+              const auto img = m.instantiate<sensor_msgs::Image>();
+              PendingFrame p;
+              if (img && toFrame(c, *img, p)) pending.push_back(std::move(p));
+              else if (img) ++result.frames_skipped;
             }
-          } else if (topic == session_.cameras[c].depth_topic) {
-            const auto img = m.instantiate<sensor_msgs::Image>();
-            if (!img) continue;
-            PendingFrame p;
-            p.camera = static_cast<int>(c);
-            try {
-              depthFromImage(*img, p.frame.depth);
-            } catch (const Error&) {
-              ++result.frames_skipped;
-              continue;
-            }
-            p.frame.capture_time_s = rel(img->header.stamp);
-            p.frame.sequence = img->header.seq;
-            p.frame_id = img->header.frame_id;
-            p.stamp = img->header.stamp;
-            pending.push_back(std::move(p));
           }
         }
       }
@@ -303,7 +390,6 @@ class Replayer {
     result.log = recorder.log();
     return result;
   }
-
  private:
   void readSession() {
     std::string topic;
@@ -371,6 +457,42 @@ class Replayer {
         return;
       }
     throw Error(path_, session_.joint_state_topic, "has no joint state message");
+  }
+
+  double bagSpan() const {
+    rosbag::View all(bag_);
+    return std::max(0.0, (all.getEndTime() - all.getBeginTime()).toSec());
+  }
+
+  void loadTf(tf2::BufferCore& tf) const {
+    rosbag::View v(bag_, rosbag::TopicQuery(std::vector<std::string>{"/tf", "/tf_static"}));
+    for (const rosbag::MessageInstance& m : v)
+      if (const auto tfm = m.instantiate<tf2_msgs::TFMessage>())
+        for (const auto& t : tfm->transforms) tf.setTransform(t, "bag", m.getTopic() == "/tf_static");
+  }
+
+  // Every recorded joint state: (stamp [s since the epoch], q), in the topic's order.
+  std::vector<std::pair<double, Eigen::VectorXd>> jointStates(JointStateMap& jsmap) const {
+    std::vector<std::pair<double, Eigen::VectorXd>> out;
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(config_.model->dof());
+    rosbag::View v(bag_, rosbag::TopicQuery(session_.joint_state_topic));
+    for (const rosbag::MessageInstance& m : v) {
+      const auto js = m.instantiate<sensor_msgs::JointState>();
+      if (js && jsmap.read(*js, q)) out.emplace_back(((js->header.stamp.isZero() ? m.getTime() : js->header.stamp) - epoch_).toSec(), q);
+    }
+    return out;
+  }
+
+  // A camera's valid CameraInfo messages: (bag time, intrinsics).
+  std::vector<std::pair<ros::Time, online::CameraIntrinsics>> cameraInfos(const std::string& topic) const {
+    std::vector<std::pair<ros::Time, online::CameraIntrinsics>> out;
+    rosbag::View v(bag_, rosbag::TopicQuery(topic));
+    for (const rosbag::MessageInstance& m : v)
+      if (const auto info = m.instantiate<sensor_msgs::CameraInfo>()) try {
+          out.emplace_back(m.getTime(), intrinsicsFromCameraInfo(*info));
+        } catch (const Error&) {
+        }
+    return out;
   }
 
   bool toBase(const tf2::BufferCore& tf, const std::string& frame, Eigen::Isometry3d& X) const {

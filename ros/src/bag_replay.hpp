@@ -7,10 +7,15 @@
 // frame of `setik run` (sim::Recorder, sim::Judge on the measured state: a real session has no
 // ground truth, so the true distances are NaN).
 // With the node's ~status in the bag, the replay runs exactly the recorded cycles: each cycle's
-// time, joint state (the q and stamp the node used) and operator stop come from its status
-// message, and before it every frame up to the cycle's perception stamp is perceived; the
-// replayed command is then compared with the recorded one. Without a status topic the cycles
-// run at the control rate on the newest recorded joint state.
+// time, joint state (the q and stamp the node used), operator stop and inputs (goal, twist, jog,
+// as the node applied them) come from its status message, and before it each camera's frame
+// the status names (camera_stamps) is perceived, at the joint state the node interpolated for
+// it; the replayed command is then compared with the recorded one. This depends on the recorded
+// messages alone, not on the order in which the recorder received them. It is exact when the
+// status is published every cycle and, with several cameras, when the node perceived frames of
+// different cameras that entered the same cycle in camera order. Without a status topic the
+// cycles run at the control rate on the newest recorded joint state, with the input topics and
+// the frames as the recorder received them.
 // This header does not include ROS headers (the setik program includes it).
 #include <functional>
 #include <string>
@@ -34,6 +39,7 @@ struct ReplayComparison {
   long matching = 0;         // every joint within the tolerance
   double max_abs_difference_rad_s = 0.0;
   double tolerance_rad_s = 0.0;
+  double first_mismatch_s = -1.0;  // time of the first cycle beyond the tolerance [s]; -1: none
 };
 
 struct ReplayResult {
@@ -43,6 +49,7 @@ struct ReplayResult {
   ReplayComparison comparison;
   std::string config_source;   // where the configuration came from
   long frames_perceived = 0, frames_skipped = 0;
+  long frames_missing = 0;  // named by a status (the node perceived them) but not in the bag
 };
 
 // Throws setik::Error naming the bag and the reason (not a bag, no session, bad messages).

@@ -32,6 +32,7 @@
 #include <condition_variable>
 #include <csignal>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -111,6 +112,8 @@ std_msgs::ColorRGBA taskColor(const TaskDiagnostics& d) {
   return color(0.2f, 0.8f, 0.2f);
 }
 
+constexpr double kNoFrame = -std::numeric_limits<double>::infinity();  // a stamp before any frame [s]
+
 struct Camera {
   CameraSession session;
   ros::Subscriber image_sub, info_sub;
@@ -150,7 +153,9 @@ class Node {
     jsmap_.emplace(*config_.model);
     q_latest_ = Eigen::VectorXd::Zero(config_.model->dof());
     q_scratch_ = q_latest_;
+    applied_.jog = Eigen::VectorXd::Zero(config_.model->dof());
     obstacles_shared_.assign(config_.controller.control_points.size(), ObstacleInput{});
+    camera_stamps_shared_.assign(cameras_.size(), kNoFrame);
     prepareSnapshot();
     advertise();
     subscribe();
@@ -406,6 +411,7 @@ class Node {
     js_stamp_s_ = t;
     js_stamp_ = stamp;
     js_new_ = true;
+    state_cv_.notify_all();
   }
 
   void onImage(std::size_t c, const sensor_msgs::Image& m) {
@@ -492,10 +498,18 @@ class Node {
           ROS_ERROR_THROTTLE(2.0, "setik_ros: camera %zu: %s", c, e.what());
           continue;
         }
+        // The joint state at the capture time: once a state at or after it has arrived (the
+        // two around it interpolated), else the newest held (LivePerception::kStateWaitS).
         bool have_state;
         {
-          std::lock_guard<std::mutex> lock(state_mutex_);
-          have_state = online::LivePerception::lookup(*history_, work[c].capture_time_s, js_timeout_s_, q_capture);
+          std::unique_lock<std::mutex> lock(state_mutex_);
+          const double capture_s = work[c].capture_time_s;
+          const double wait_s =
+              capture_s + js_timeout_s_ + online::LivePerception::kStateWaitS - secondsSince(ros::Time::now(), epoch_);
+          if (wait_s > 0)
+            state_cv_.wait_for(lock, std::chrono::duration<double>(wait_s),
+                               [&] { return shutdown_ || (!history_->empty() && history_->newestTime() >= capture_s); });
+          have_state = online::LivePerception::lookup(*history_, capture_s, js_timeout_s_, q_capture);
         }
         if (!have_state) {
           ++frames_without_state_;
@@ -512,6 +526,7 @@ class Node {
           std::lock_guard<std::mutex> lock(obstacle_mutex_);
           const auto obs = perception_->obstacles();
           std::copy(obs.begin(), obs.end(), obstacles_shared_.begin());
+          camera_stamps_shared_[c] = work[c].capture_time_s;
           obstacles_new_ = true;
         }
         ++frames_perceived_;
@@ -543,18 +558,25 @@ class Node {
     for (const auto& cp : config_.controller.control_points) s.control_points.push_back(cp.name);
     s.obstacle_distances.assign(s.control_points.size(), 0.0);
     s.obstacle_unknown.assign(s.control_points.size(), false);
+    s.camera_stamps.assign(cameras_.size(), ros::Time(0));
+    s.input_jog.assign(static_cast<std::size_t>(model.dof()), 0.0);
     s.status.reserve(32);
     s.safety_reasons_text.reserve(256);
     s.goal_source.reserve(16);
   }
 
-  void fillStatus(setik_msgs::Status& s, const ros::Time& sent, double perception_stamp_s) const {
+  void fillStatus(setik_msgs::Status& s, const ros::Time& sent, const std::vector<double>& camera_stamps_s) const {
     const online::ControlLoop& loop = *loop_;
     const ControlOutput& out = loop.output();
     s.header.stamp = sent;
     s.joint_state_stamp = loop.hasJointState() ? timeAt(loop.jointStateStamp(), epoch_) : ros::Time(0);
     s.joint_state_age = loop.jointStateAge();
-    s.perception_stamp = perception_stamp_s > -1e300 ? timeAt(perception_stamp_s, epoch_) : ros::Time(0);
+    double newest_s = kNoFrame;
+    for (std::size_t c = 0; c < camera_stamps_s.size(); ++c) {
+      s.camera_stamps[c] = camera_stamps_s[c] > kNoFrame ? timeAt(camera_stamps_s[c], epoch_) : ros::Time(0);
+      newest_s = std::max(newest_s, camera_stamps_s[c]);
+    }
+    s.perception_stamp = newest_s > kNoFrame ? timeAt(newest_s, epoch_) : ros::Time(0);
     s.perception_age = out.safety.perception_age_s;
     s.status = toString(out.status);
     s.safety_state = static_cast<std::uint8_t>(out.safety.state);
@@ -583,6 +605,21 @@ class Node {
       s.obstacle_unknown[i] = loop.input().obstacles[i].unknown;
     }
     s.compute_time = 1e-6 * loop.lastUpdateUs();
+    s.inputs_applied = applied_.inputs;
+    if (applied_.inputs & setik_msgs::Status::INPUT_TARGET) {
+      for (int a = 0; a < 3; ++a) s.input_target[static_cast<std::size_t>(a)] = applied_.target[a];
+      const Eigen::Quaterniond R = applied_.rotation.value_or(Eigen::Quaterniond(0, 0, 0, 0));
+      s.input_orientation = {R.w(), R.x(), R.y(), R.z()};
+    }
+    if (applied_.inputs & (setik_msgs::Status::INPUT_TWIST | setik_msgs::Status::INPUT_JOG))
+      s.input_stamp = timeAt(applied_.time_s, epoch_);
+    if (applied_.inputs & setik_msgs::Status::INPUT_TWIST)
+      for (int a = 0; a < 3; ++a) {
+        s.input_twist[static_cast<std::size_t>(a)] = applied_.v[a];
+        s.input_twist[static_cast<std::size_t>(a + 3)] = applied_.w[a];
+      }
+    if (applied_.inputs & setik_msgs::Status::INPUT_JOG)
+      for (std::size_t j = 0; j < s.input_jog.size(); ++j) s.input_jog[j] = applied_.jog[static_cast<Eigen::Index>(j)];
   }
 
   void controlThread() {
@@ -591,7 +628,7 @@ class Node {
     setik_msgs::Status status;
     prepareStatus(status);
     std::vector<ObstacleInput> obstacles(obstacles_shared_.size());
-    double perception_stamp_s = -1e301;
+    std::vector<double> camera_stamps_s(camera_stamps_shared_.size(), kNoFrame);
     long k = 0, overruns = 0;
     int zero_cycles = 0;
     auto next = Clock::now() + period;
@@ -618,8 +655,8 @@ class Node {
         if (obstacles_new_) {
           std::copy(obstacles_shared_.begin(), obstacles_shared_.end(), obstacles.begin());
           obstacles_new_ = false;
+          std::copy(camera_stamps_shared_.begin(), camera_stamps_shared_.end(), camera_stamps_s.begin());
           loop.setObstacles(obstacles);
-          for (const auto& o : obstacles) perception_stamp_s = std::max(perception_stamp_s, o.stamp_s);
         }
       }
       applyPendingGoals(loop);
@@ -629,7 +666,7 @@ class Node {
       command_->publish(loop.output().qdot, loop.jointState(), now);
       const ros::Time sent = ros::Time::now();
       if (++k % status_every_ == 0) {
-        fillStatus(status, sent, perception_stamp_s);
+        fillStatus(status, sent, camera_stamps_s);
         status_pub_.publish(status);
       }
       {
@@ -655,11 +692,17 @@ class Node {
     done_ = true;
   }
 
+  // The goals, twists and jogs received since the last cycle into the loop; applied_ keeps them
+  // for the status, from which a replay applies the same inputs at the same cycle.
   void applyPendingGoals(online::ControlLoop& loop) {
     std::lock_guard<std::mutex> lock(goal_mutex_);
+    applied_.inputs = 0;
     if (pending_target_) {
       if (!loop.setTarget(*pending_target_, pending_rotation_))
         ROS_WARN_THROTTLE(2.0, "setik_ros: goal ignored (no goal task in the hierarchy, or not finite)");
+      applied_.inputs |= setik_msgs::Status::INPUT_TARGET;
+      applied_.target = *pending_target_;
+      applied_.rotation = pending_rotation_;
       pending_target_.reset();
     }
     if (pending_twist_) {
@@ -670,10 +713,17 @@ class Node {
         w = R * w;
       }
       loop.setTwist(pending_twist_time_, v, w);
+      applied_.inputs |= setik_msgs::Status::INPUT_TWIST;
+      applied_.v = v;
+      applied_.w = w;
+      applied_.time_s = pending_twist_time_;
       pending_twist_.reset();
     }
     if (pending_jog_) {
       loop.setJointJog(pending_jog_time_, *pending_jog_);
+      applied_.inputs |= setik_msgs::Status::INPUT_JOG;
+      applied_.jog = *pending_jog_;
+      applied_.time_s = pending_jog_time_;
       pending_jog_.reset();
     }
     loop.requestStop(pending_stop_);
@@ -853,6 +903,7 @@ class Node {
   Eigen::VectorXd q_scratch_;
 
   std::mutex state_mutex_;  // history_, q_latest_, js_*
+  std::condition_variable state_cv_;  // a joint state arrived
   std::optional<online::JointStateHistory> history_;
   Eigen::VectorXd q_latest_;
   double js_stamp_s_ = 0.0;
@@ -864,6 +915,7 @@ class Node {
 
   std::mutex obstacle_mutex_;
   std::vector<ObstacleInput> obstacles_shared_;
+  std::vector<double> camera_stamps_shared_;  // per camera: capture time of its newest perceived frame [s]
   bool obstacles_new_ = false;
 
   std::mutex goal_mutex_;
@@ -874,6 +926,13 @@ class Node {
   double pending_twist_time_ = 0.0, pending_jog_time_ = 0.0;
   std::optional<Eigen::VectorXd> pending_jog_;
   bool pending_stop_ = false;
+  struct AppliedInputs {  // control thread only: what applyPendingGoals gave the loop this cycle
+    std::uint8_t inputs = 0;  // setik_msgs::Status::INPUT_* bits
+    Eigen::Vector3d target = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
+    std::optional<Eigen::Quaterniond> rotation;
+    Eigen::VectorXd jog;
+    double time_s = 0.0;  // the twist's or jog's receive time [s since the epoch]
+  } applied_;
 
   std::mutex snap_mutex_;
   Snapshot snap_;

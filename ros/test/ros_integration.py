@@ -161,17 +161,26 @@ def run(args):
     procs.start("setik_ros", ["roslaunch", "--wait", "setik", "jaco_kinect2.launch", "config:=" + args.scenario,
                               "output:=screen"])
     wait_for("setik_ros", lambda: published(master, "/setik_ros/session"), 30)
-    procs.start("setik_ros_sim", [args.sim, "_scenario:=" + args.scenario, "_camera_latency_s:=0.02"])
-    wait_for("setik_ros_sim", lambda: master.getParam("/harness", "/setik_ros_sim/start_time")[0] == 1, 30)
-    start = master.getParam("/harness", "/setik_ros_sim/start_time")[2]
-    print("harness: setik_ros_sim started %.1f s after roscore" % (start - wall0), flush=True)
 
     import rospy
     from std_srvs.srv import SetBool
     from setik_msgs.msg import Status
+    from sensor_msgs.msg import Image
     rospy.init_node("ros_integration_harness", anonymous=True, disable_signals=True)
     latest = {}
     rospy.Subscriber("/setik_ros/status", Status, lambda m: latest.update(status=m))
+    # The self-filtered depth image: the raw frame of the same capture with the arm's pixels
+    # removed. Subscribed before the simulation starts, so that the connections are up by the
+    # first frames however loaded the machine is.
+    raw, filtered = {}, {}
+    subs = [rospy.Subscriber("/kinect2/sd/image_depth_rect", Image, lambda m: raw.setdefault(m.header.stamp, m)),
+            rospy.Subscriber("/setik_ros/filtered_depth", Image, lambda m: filtered.setdefault(m.header.stamp, m))]
+    wait_for("the harness's image subscriptions", lambda: subscribed(master, "/setik_ros/filtered_depth"), 20)
+
+    procs.start("setik_ros_sim", [args.sim, "_scenario:=" + args.scenario, "_camera_latency_s:=0.02"])
+    wait_for("setik_ros_sim", lambda: master.getParam("/harness", "/setik_ros_sim/start_time")[0] == 1, 30)
+    start = master.getParam("/harness", "/setik_ros_sim/start_time")[2]
+    print("harness: setik_ros_sim started %.1f s after roscore" % (start - wall0), flush=True)
     camera = rospy.ServiceProxy("/setik_ros_sim/enable_camera", SetBool)
     joints = rospy.ServiceProxy("/setik_ros_sim/enable_joint_states", SetBool)
     camera.wait_for_service(10)
@@ -186,11 +195,6 @@ def run(args):
         call(value)
         return sim_time()
 
-    # The self-filtered depth image: the raw frame of the same capture with the arm's pixels removed.
-    from sensor_msgs.msg import Image
-    raw, filtered = {}, {}
-    subs = [rospy.Subscriber("/kinect2/sd/image_depth_rect", Image, lambda m: raw.setdefault(m.header.stamp, m)),
-            rospy.Subscriber("/setik_ros/filtered_depth", Image, lambda m: filtered.setdefault(m.header.stamp, m))]
     while sim_time() < CAMERA_OFF[0] - 0.5 and not set(raw) & set(filtered):
         time.sleep(0.02)
     for sub in subs:
@@ -430,8 +434,13 @@ def replay(args):
     check(all(m is None or m >= THRESHOLD_M - TOLERANCE_M for m in mins), "replayed: distances >= %.2f m %s" %
           (THRESHOLD_M - TOLERANCE_M, mins))
     check(cmp["cycles"] > 1000 and cmp["compared"] == cmp["cycles"], "replayed every recorded cycle (%d)" % cmp["cycles"])
-    check(cmp["matching_fraction"] >= 0.99, "the replay recomputes the recorded commands: %.4f of cycles within "
-          "%g rad/s, max difference %.3g rad/s" % (cmp["matching_fraction"], cmp["tolerance_rad_s"], cmp["max_abs_difference_rad_s"]))
+    # Every cycle: the status carries what the node used (joint state, frames, inputs), so the
+    # replay does not depend on the order in which the recorder received the topics.
+    check(cmp["matching"] == cmp["compared"] and cmp["frames_missing"] == 0,
+          "the replay recomputes every recorded command: %d of %d cycles within %g rad/s, max difference %.3g rad/s, "
+          "first beyond at %s s, %d frame(s) missing" % (cmp["matching"], cmp["compared"], cmp["tolerance_rad_s"],
+                                                       cmp["max_abs_difference_rad_s"], cmp["first_mismatch_s"],
+                                                       cmp["frames_missing"]))
     with open(os.path.join(out, "ros_replay.json"), "w") as f:
         json.dump({"wall_time_s": elapsed, "comparison": cmp}, f, indent=2)
     return finish()

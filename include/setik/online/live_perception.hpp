@@ -60,6 +60,15 @@ class LivePerception {
   // The lookup perceive() does: q at t_s, or false when the history does not cover it.
   static bool lookup(const JointStateHistory& history, double t_s, double max_hold_s, Eigen::Ref<Eigen::VectorXd> q);
 
+  // A frame arrives before the joint state that follows its capture time when the state is
+  // delayed. A live caller waits for that state — interpolating the two around the capture
+  // time instead of holding the older one — until the clock passes the capture time by
+  // max_hold_s + kStateWaitS [s]; then it looks up what it has. The result is a function of
+  // the joint states' stamps alone (unless a state is delayed by more than kStateWaitS), so a
+  // recording reproduces it. The wait is long only when the joint states stop, when the
+  // controller refuses to move anyway.
+  static constexpr double kStateWaitS = 0.1;
+
   std::span<const ObstacleInput> obstacles() const { return obstacles_; }
   std::span<const PointDistance> fused() const { return fusion_.fused(); }
   // The occlusion map (nullptr when `perception.occlusion` is disabled).

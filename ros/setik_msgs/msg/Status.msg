@@ -12,12 +12,17 @@ uint8 REFUSED=4      # zero command at once: joint state stale, invalid or jumpi
 uint8 ZONE_NONE=0    # between its activation thresholds (equality tasks: always)
 uint8 ZONE_LOWER=1   # beyond its lower activation threshold
 uint8 ZONE_UPPER=2   # beyond its upper activation threshold
+# inputs_applied: the operator inputs given to the controller before this cycle's step
+uint8 INPUT_TARGET=1 # a goal point or pose (~goal, ~goal_pose)
+uint8 INPUT_TWIST=2  # an end-effector twist (~delta_twist_cmds)
+uint8 INPUT_JOG=4    # joint velocities (~delta_joint_cmds)
 
 Header header                # stamp: when this cycle's command was published; frame_id: the arm's base link
 time joint_state_stamp       # header.stamp of the joint state the command was computed from (0: none yet)
 float64 joint_state_age      # [s] cycle time minus joint_state_stamp
 time perception_stamp        # capture time of the newest depth frame in the obstacle inputs (0: none yet)
 float64 perception_age       # [s] cycle time minus perception_stamp
+time[] camera_stamps         # per camera (the node's camera order): capture time of its newest frame in the obstacle inputs (0: none yet)
 string status                # ok, perception_stale, stopping, state_stale, state_jump, invalid_input, ...
 uint8 safety_state
 uint32 safety_reasons        # bit set; safety_reasons_text names the bits
@@ -38,3 +43,11 @@ string[] control_points
 float64[] obstacle_distances # distance of each control point to its closest obstacle point [m]; NaN: none within rho
 bool[] obstacle_unknown      # the point's surroundings could not be seen (treated as occupied)
 float64 compute_time         # [s] wall time of the supervised controller update
+# The inputs as the controller received them (a replay of a bag applies these at this cycle,
+# whenever the recorder received the input topics):
+uint8 inputs_applied         # bit set of INPUT_*; 0: none this cycle
+float64[3] input_target      # INPUT_TARGET: the goal point [m, base frame]
+float64[4] input_orientation # INPUT_TARGET: its orientation [w, x, y, z], base frame; all 0: position only
+float64[6] input_twist       # INPUT_TWIST: linear [m/s] then angular [rad/s] velocity, base frame
+float64[] input_jog          # INPUT_JOG: joint velocities in joint_names order [rad/s or m/s]
+time input_stamp             # INPUT_TWIST or INPUT_JOG: when the node received it (its command timeout runs from here)
