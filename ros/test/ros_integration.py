@@ -441,6 +441,28 @@ def replay(args):
           "first beyond at %s s, %d frame(s) missing" % (cmp["matching"], cmp["compared"], cmp["tolerance_rad_s"],
                                                        cmp["max_abs_difference_rad_s"], cmp["first_mismatch_s"],
                                                        cmp["frames_missing"]))
+    # The same bag with every status recorded 60 ms earlier than it was: each now precedes the
+    # frames, joint states and twists it used, as when the recorder receives the topics in
+    # another order than the node (a loaded machine). The replay must still recompute every
+    # command: it reads what a status names, not what came before it in the bag.
+    import rosbag
+    import rospy
+    reordered = os.path.join(out, "session_reordered.bag")
+    with rosbag.Bag(bag) as src, rosbag.Bag(reordered, "w", compression="lz4") as dst:
+        for topic, msg, t in src.read_messages(raw=True):
+            dst.write(topic, msg, t - rospy.Duration(0.06) if topic == "/setik_ros/status" else t, raw=True)
+    rdir2 = os.path.join(out, "replay_reordered")
+    shutil.rmtree(rdir2, ignore_errors=True)
+    r = subprocess.run([args.setik, "replay", reordered, "--out", rdir2, "--no-plots"], capture_output=True, text=True)
+    sys.stdout.write(r.stdout)
+    sys.stderr.write(r.stderr)
+    if check(r.returncode == 0, "setik replay of the reordered bag exits 0"):
+        with open(os.path.join(rdir2, "replay.json")) as f:
+            cmp2 = json.load(f)
+        check(cmp2["compared"] == cmp["compared"] and cmp2["matching"] == cmp2["compared"],
+              "statuses recorded before their inputs: %d of %d cycles recomputed (as in the bag as recorded)" %
+              (cmp2["matching"], cmp2["compared"]))
+    os.remove(reordered)
     with open(os.path.join(out, "ros_replay.json"), "w") as f:
         json.dump({"wall_time_s": elapsed, "comparison": cmp}, f, indent=2)
     return finish()
