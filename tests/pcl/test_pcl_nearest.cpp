@@ -7,10 +7,9 @@
 //    own cloud point. So with no occluder in front of P — no valid pixel with d_o < d_p whose
 //    ray passes within ρ of P at P's depth, found here by scanning every pixel — the two
 //    searches see the same points within ρ: equal distances (float cloud: within 1 mm).
-//  * Otherwise the depth-space distance also counts the space hidden behind the occluders
-//    and is at most PCL's (minus 1e-6) whenever PCL's nearest point is at or behind P's depth;
-//    when it is in front of P, the depth-space rule replaces that point by its shadow point at
-//    d_p, which may be slightly farther — the figures are printed.
+//  * Otherwise the depth-space distance also counts the space hidden behind the occluders:
+//    each pixel stands for the nearest point to P of its ray's hidden part, from its measured
+//    depth on, which holds the pixel's own cloud point, so it is at most PCL's (+ 1e-6).
 // The organized and octree searches must agree with the kd-tree (all three are exact).
 #include <gtest/gtest.h>
 
@@ -54,13 +53,9 @@ bool occludedInFront(const CameraModel& cam, const DepthImage& depth, const Eige
 
 struct Tally {
   int unoccluded_found = 0, occluded_found = 0;
-  int shadow_farther = 0;         // occluded, PCL's point in front of P and nearer than ours
-  double largest_excess_m = 0;    // the largest (ours − PCL) among those
   void add(const Tally& o) {
     unoccluded_found += o.unoccluded_found;
     occluded_found += o.occluded_found;
-    shadow_farther += o.shadow_farther;
-    largest_excess_m = std::max(largest_excess_m, o.largest_excess_m);
   }
 };
 
@@ -119,20 +114,15 @@ Tally compare(const FrameCase& f, double rho) {
       }
       if (k.found) ++t.unoccluded_found;
     } else if (k.found) {
+      // An occluder in front: ours counts the hidden part of every pixel's ray, which holds
+      // the pixel's measured point, so it is never farther than the nearest cloud point.
       ++t.occluded_found;
-      if (k.p_C.z() >= P.z()) {
-        EXPECT_TRUE(d.found);
-        EXPECT_LE(d.distance_m, k.distance_m + 1e-6);
-      } else if (d.found && d.distance_m > k.distance_m + 1e-6) {
-        ++t.shadow_farther;
-        t.largest_excess_m = std::max(t.largest_excess_m, d.distance_m - k.distance_m);
-      }
+      EXPECT_TRUE(d.found);
+      EXPECT_LE(d.distance_m, k.distance_m + 1e-6);
     }
   }
-  std::printf("  obstacle within rho: %d points with no occluder in front, %d with one; of those, PCL's "
-              "nearest point is in front of P and nearer than the depth-space distance for %d (by up to "
-              "%.4f m)\n",
-              t.unoccluded_found, t.occluded_found, t.shadow_farther, t.largest_excess_m);
+  std::printf("  obstacle within rho: %d points with no occluder in front, %d with one\n", t.unoccluded_found,
+              t.occluded_found);
   return t;
 }
 
