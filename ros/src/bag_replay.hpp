@@ -12,8 +12,9 @@
 // the status names (camera_stamps) is perceived, at the joint state the node interpolated for
 // it; the replayed command is then compared with the recorded one. This depends on the recorded
 // messages alone, not on the order in which the recorder received them. It is exact when the
-// status is published every cycle and, with several cameras, when the node perceived frames of
-// different cameras that entered the same cycle in camera order. Without a status topic the
+// status is published every cycle and, with the occlusion map on (its memory depends on the
+// frames' order), when a cycle ran between any two frames of a camera and the node perceived
+// frames of different cameras that entered the same cycle in camera order. Without a status topic the
 // cycles run at the control rate on the newest recorded joint state, with the input topics and
 // the frames as the recorder received them.
 // This header does not include ROS headers (the setik program includes it).
