@@ -114,6 +114,35 @@ TEST(JointStateHistory, InterpolatesBetweenSamplesAndWrapsContinuousJoints) {
   EXPECT_FALSE(h.push(1.0, Eigen::VectorXd::Zero(3)));
 }
 
+// A lookup decided by stamps: states stamped after the horizon are ignored, as if not received
+// yet, so the same lookup on a history that holds later states gives the same answer. The
+// reference is the lookup on a history that never held them.
+TEST(JointStateHistory, StatesAfterTheHorizonAreIgnored) {
+  const RobotModelPtr model = setik::testing::jaco();
+  const std::vector<double> stamps = {0.00, 0.01, 0.02, 0.03, 0.40, 0.41, 0.42};  // a gap after 0.03
+  JointStateHistory full(*model, 16);
+  for (double t : stamps) ASSERT_TRUE(full.push(t, trajectory(t)));
+  Eigen::VectorXd q(7), ref(7);
+  for (double t : {0.005, 0.025, 0.03, 0.035, 0.045, 0.1, 0.405})
+    for (double horizon : {0.004, 0.015, 0.03, 0.2, 0.405, 0.41, 1.0})
+      for (double hold : {0.0, 0.02}) {
+        JointStateHistory partial(*model, 16);  // the states a node had by the horizon
+        for (double s : stamps)
+          if (s <= horizon) partial.push(s, trajectory(s));
+        q.setConstant(7.0), ref.setConstant(7.0);
+        const HistoryLookup r = full.sample(t, q, hold, horizon);
+        const HistoryLookup e = partial.empty() ? HistoryLookup::TooOld : partial.sample(t, ref, hold);
+        ASSERT_EQ(r, e) << "t " << t << " horizon " << horizon << " hold " << hold;
+        EXPECT_EQ(q, ref) << "t " << t << " horizon " << horizon;
+      }
+  // Without a horizon the gap is interpolated across; with the live lookup's horizon it is not.
+  EXPECT_EQ(full.sample(0.2, q, 0.02), HistoryLookup::Interpolated);
+  EXPECT_EQ(full.sample(0.2, q, 0.02, 0.2 + 0.02 + LivePerception::kStateWaitS), HistoryLookup::TooNew);
+  EXPECT_FALSE(LivePerception::lookup(full, 0.2, 0.02, q));
+  EXPECT_TRUE(LivePerception::lookup(full, 0.035, 0.02, q));  // the state at 0.40 is beyond 0.155: held
+  EXPECT_EQ(q, trajectory(0.03));
+}
+
 TEST(OnlineConfig, ReadsAScenarioFileAsIs) {
   const OnlineConfig c = loadOnlineConfig(kScenario);
   EXPECT_EQ(c.model->dof(), 7);

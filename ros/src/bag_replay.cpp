@@ -165,9 +165,13 @@ class Replayer {
       }
       const auto& tw = s.input_twist;
       if (s.inputs_applied & setik_msgs::Status::INPUT_TWIST)
-        loop.setTwist(rel(s.input_stamp), Eigen::Vector3d(tw[0], tw[1], tw[2]), Eigen::Vector3d(tw[3], tw[4], tw[5]));
-      if ((s.inputs_applied & setik_msgs::Status::INPUT_JOG) && s.input_jog.size() == static_cast<std::size_t>(q.size()))
-        loop.setJointJog(rel(s.input_stamp), Eigen::Map<const Eigen::VectorXd>(s.input_jog.data(), q.size()));
+        loop.setTwist(rel(s.input_twist_stamp), Eigen::Vector3d(tw[0], tw[1], tw[2]), Eigen::Vector3d(tw[3], tw[4], tw[5]));
+      if (s.inputs_applied & setik_msgs::Status::INPUT_JOG) {
+        if (s.input_jog.size() != static_cast<std::size_t>(q.size()))
+          throw Error(path_, session_.status_topic, "has an input_jog of " + std::to_string(s.input_jog.size()) +
+                                                        " values, the robot has " + std::to_string(q.size()) + " joints");
+        loop.setJointJog(rel(s.input_jog_stamp), Eigen::Map<const Eigen::VectorXd>(s.input_jog.data(), q.size()));
+      }
     };
 
     sim::Separation no_truth;
@@ -229,23 +233,18 @@ class Replayer {
       loadTf(tf);
       const auto states = jointStates(jsmap);
       std::size_t next_state = 0;
-      auto push = [&] {
-        history.push(states[next_state].first, states[next_state].second);
-        ++next_state;
-      };
-      // The node's history at a frame's lookup: the states up to the capture time, and the one
-      // after it unless it came later than the node waited for it.
+      // Every state a frame's lookup may use (LivePerception::lookup ignores the later ones).
       auto statesFor = [&](double capture_s) {
-        while (next_state < states.size() && states[next_state].first <= capture_s) push();
-        if (next_state < states.size() &&
-            states[next_state].first <= capture_s + session_.joint_state_timeout_s + online::LivePerception::kStateWaitS)
-          push();
+        const double horizon_s = capture_s + session_.joint_state_timeout_s + online::LivePerception::kStateWaitS;
+        for (; next_state < states.size() && states[next_state].first <= horizon_s; ++next_state)
+          history.push(states[next_state].first, states[next_state].second);
       };
       struct FrameFeed {
         std::unique_ptr<rosbag::View> frames;
         rosbag::View::iterator next;
         std::vector<std::pair<ros::Time, online::CameraIntrinsics>> infos;  // (bag time, intrinsics)
-        ros::Time perceived;  // the newest frame perceived
+        std::size_t info = 0;  // the newest info received before the frame in hand
+        ros::Time perceived;   // the newest frame perceived
       };
       std::vector<FrameFeed> feeds(session_.cameras.size());
       long images = 0;
@@ -268,9 +267,10 @@ class Replayer {
           const ros::Time received = f.next->getTime();
           ++f.next;
           if (!toFrame(c, *img, p)) return false;
+          // The newest info at the frame's arrival, else the first.
+          while (f.info + 1 < f.infos.size() && f.infos[f.info + 1].first <= received) ++f.info;
           std::optional<online::CameraIntrinsics> in;
-          for (const auto& [t, i] : f.infos)
-            if (!in || t <= received) in = i;  // the newest at the frame's arrival, else the first
+          if (!f.infos.empty()) in = f.infos[f.info].second;
           statesFor(p.frame.capture_time_s);
           perceiveFrame(p, in);
           return true;
@@ -282,12 +282,15 @@ class Replayer {
       for (const rosbag::MessageInstance& m : view) {
         const auto s = m.instantiate<setik_msgs::Status>();
         if (!s) throw Error(path_, session_.status_topic, "is not setik_msgs/Status (or another version of it)");
-        if (s->camera_stamps.size() == feeds.size())
-          for (std::size_t c = 0; c < feeds.size(); ++c)
-            if (const ros::Time& stamp = s->camera_stamps[c]; !stamp.isZero() && stamp > feeds[c].perceived) {
-              feeds[c].perceived = stamp;
-              perceiveNamed(c, stamp);
-            }
+        if (s->camera_stamps.size() != feeds.size())
+          throw Error(path_, session_.status_topic, "names " + std::to_string(s->camera_stamps.size()) +
+                                                        " camera stamps, the session has " + std::to_string(feeds.size()) +
+                                                        " cameras");
+        for (std::size_t c = 0; c < feeds.size(); ++c)
+          if (const ros::Time& stamp = s->camera_stamps[c]; !stamp.isZero() && stamp > feeds[c].perceived) {
+            feeds[c].perceived = stamp;
+            perceiveNamed(c, stamp);
+          }
         last_t = rel(cycleTime(*s));
         cycle(last_t, s.get());
       }
@@ -439,7 +442,11 @@ class Replayer {
       expected_cycles_ = static_cast<long>(v.size());
       for (const rosbag::MessageInstance& m : v) {
         const auto s = m.instantiate<setik_msgs::Status>();
-        if (!s) continue;
+        if (!s)
+          throw Error(path_, session_.status_topic,
+                      "holds " + m.getDataType() + " with md5 " + m.getMD5Sum() + ", this setik reads setik_msgs/Status " +
+                          ros::message_traits::md5sum<setik_msgs::Status>() +
+                          " (another version: replay the bag with the setik that recorded it)");
         if (!has_status_) epoch_ = s->header.stamp;
         has_status_ = true;
         if (!s->joint_state_stamp.isZero()) {  // t = 0: the first cycle with a joint state

@@ -169,6 +169,8 @@ class Node {
   ~Node() {
     shutdown_ = true;
     frame_cv_.notify_all();
+    { std::lock_guard<std::mutex> lock(state_mutex_); }  // a waiter is before its check or waiting
+    state_cv_.notify_all();
     if (control_thread_.joinable()) control_thread_.join();
     if (perception_thread_.joinable()) perception_thread_.join();
   }
@@ -403,6 +405,9 @@ class Node {
                         joint_state_topic_.c_str(), jsmap_->missing().c_str());
       return;
     }
+    if (m.header.stamp.isZero())
+      ROS_WARN_ONCE("setik_ros: %s has no header.stamp: its receive time is used, which a replay of a bag "
+                    "cannot reproduce exactly (the recorder's receive time differs)", joint_state_topic_.c_str());
     const ros::Time stamp = m.header.stamp.isZero() ? ros::Time::now() : m.header.stamp;
     const double t = secondsSince(stamp, epoch_);
     std::lock_guard<std::mutex> lock(state_mutex_);
@@ -504,8 +509,8 @@ class Node {
         {
           std::unique_lock<std::mutex> lock(state_mutex_);
           const double capture_s = work[c].capture_time_s;
-          const double wait_s =
-              capture_s + js_timeout_s_ + online::LivePerception::kStateWaitS - secondsSince(ros::Time::now(), epoch_);
+          const double longest_s = js_timeout_s_ + online::LivePerception::kStateWaitS;  // a camera clock ahead
+          const double wait_s = std::min(longest_s, capture_s + longest_s - secondsSince(ros::Time::now(), epoch_));
           if (wait_s > 0)
             state_cv_.wait_for(lock, std::chrono::duration<double>(wait_s),
                                [&] { return shutdown_ || (!history_->empty() && history_->newestTime() >= capture_s); });
@@ -611,15 +616,17 @@ class Node {
       const Eigen::Quaterniond R = applied_.rotation.value_or(Eigen::Quaterniond(0, 0, 0, 0));
       s.input_orientation = {R.w(), R.x(), R.y(), R.z()};
     }
-    if (applied_.inputs & (setik_msgs::Status::INPUT_TWIST | setik_msgs::Status::INPUT_JOG))
-      s.input_stamp = timeAt(applied_.time_s, epoch_);
-    if (applied_.inputs & setik_msgs::Status::INPUT_TWIST)
+    if (applied_.inputs & setik_msgs::Status::INPUT_TWIST) {
+      s.input_twist_stamp = timeAt(applied_.twist_time_s, epoch_);
       for (int a = 0; a < 3; ++a) {
         s.input_twist[static_cast<std::size_t>(a)] = applied_.v[a];
         s.input_twist[static_cast<std::size_t>(a + 3)] = applied_.w[a];
       }
-    if (applied_.inputs & setik_msgs::Status::INPUT_JOG)
+    }
+    if (applied_.inputs & setik_msgs::Status::INPUT_JOG) {
+      s.input_jog_stamp = timeAt(applied_.jog_time_s, epoch_);
       for (std::size_t j = 0; j < s.input_jog.size(); ++j) s.input_jog[j] = applied_.jog[static_cast<Eigen::Index>(j)];
+    }
   }
 
   void controlThread() {
@@ -668,6 +675,7 @@ class Node {
       if (++k % status_every_ == 0) {
         fillStatus(status, sent, camera_stamps_s);
         status_pub_.publish(status);
+        applied_.inputs = 0;  // published: the next status carries the inputs applied after this one
       }
       {
         std::lock_guard<std::mutex> lock(snap_mutex_);
@@ -692,11 +700,11 @@ class Node {
     done_ = true;
   }
 
-  // The goals, twists and jogs received since the last cycle into the loop; applied_ keeps them
-  // for the status, from which a replay applies the same inputs at the same cycle.
+  // The goals, twists and jogs received since the last cycle into the loop; applied_ keeps the
+  // latest of each until a status publishes them, from which a replay applies the same inputs at
+  // the same cycle (exactly when every cycle publishes its status).
   void applyPendingGoals(online::ControlLoop& loop) {
     std::lock_guard<std::mutex> lock(goal_mutex_);
-    applied_.inputs = 0;
     if (pending_target_) {
       if (!loop.setTarget(*pending_target_, pending_rotation_))
         ROS_WARN_THROTTLE(2.0, "setik_ros: goal ignored (no goal task in the hierarchy, or not finite)");
@@ -716,14 +724,14 @@ class Node {
       applied_.inputs |= setik_msgs::Status::INPUT_TWIST;
       applied_.v = v;
       applied_.w = w;
-      applied_.time_s = pending_twist_time_;
+      applied_.twist_time_s = pending_twist_time_;
       pending_twist_.reset();
     }
     if (pending_jog_) {
       loop.setJointJog(pending_jog_time_, *pending_jog_);
       applied_.inputs |= setik_msgs::Status::INPUT_JOG;
       applied_.jog = *pending_jog_;
-      applied_.time_s = pending_jog_time_;
+      applied_.jog_time_s = pending_jog_time_;
       pending_jog_.reset();
     }
     loop.requestStop(pending_stop_);
@@ -926,12 +934,12 @@ class Node {
   double pending_twist_time_ = 0.0, pending_jog_time_ = 0.0;
   std::optional<Eigen::VectorXd> pending_jog_;
   bool pending_stop_ = false;
-  struct AppliedInputs {  // control thread only: what applyPendingGoals gave the loop this cycle
+  struct AppliedInputs {  // control thread only: what applyPendingGoals gave the loop since the last status
     std::uint8_t inputs = 0;  // setik_msgs::Status::INPUT_* bits
     Eigen::Vector3d target = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
     std::optional<Eigen::Quaterniond> rotation;
     Eigen::VectorXd jog;
-    double time_s = 0.0;  // the twist's or jog's receive time [s since the epoch]
+    double twist_time_s = 0.0, jog_time_s = 0.0;  // their receive times [s since the epoch]
   } applied_;
 
   std::mutex snap_mutex_;

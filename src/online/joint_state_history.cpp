@@ -60,18 +60,32 @@ double JointStateHistory::newestTime() const {
   return size_ ? t_[static_cast<std::size_t>(slot(size_ - 1))] : std::numeric_limits<double>::quiet_NaN();
 }
 
-HistoryLookup JointStateHistory::sample(double t_s, Eigen::Ref<Eigen::VectorXd> q_out, double max_hold_s) const {
+HistoryLookup JointStateHistory::sample(double t_s, Eigen::Ref<Eigen::VectorXd> q_out, double max_hold_s,
+                                        double horizon_s) const {
   if (size_ == 0) return HistoryLookup::Empty;
   if (q_out.size() != dof_) throw Error("JointStateHistory::sample", "q_out", "must have " + std::to_string(dof_) + " entries");
-  const double newest = newestTime();
+  auto at = [&](int i) { return t_[static_cast<std::size_t>(slot(i))]; };
+  // n = the samples stamped at or before the horizon (times are non-decreasing).
+  int n = size_;
+  if (!(at(n - 1) <= horizon_s)) {
+    if (!(at(0) <= horizon_s)) return HistoryLookup::TooOld;
+    int lo = 0, hi = n - 1;  // at(lo) <= horizon < at(hi)
+    while (hi - lo > 1) {
+      const int mid = (lo + hi) / 2;
+      if (at(mid) <= horizon_s) lo = mid;
+      else hi = mid;
+    }
+    n = lo + 1;
+  }
+  const double newest = at(n - 1);
   if (t_s >= newest) {
     if (t_s - newest > max_hold_s) return HistoryLookup::TooNew;
-    q_out = q_.col(slot(size_ - 1));
+    q_out = q_.col(slot(n - 1));
     return t_s == newest ? HistoryLookup::Interpolated : HistoryLookup::Held;
   }
   if (t_s < oldestTime()) return HistoryLookup::TooOld;
   // Binary search for the last sample at or before t_s (times are non-decreasing).
-  int lo = 0, hi = size_ - 1;  // t(lo) <= t_s < t(hi)
+  int lo = 0, hi = n - 1;  // t(lo) <= t_s < t(hi)
   while (hi - lo > 1) {
     const int mid = (lo + hi) / 2;
     if (t_[static_cast<std::size_t>(slot(mid))] <= t_s) lo = mid;

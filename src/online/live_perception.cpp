@@ -56,7 +56,7 @@ void LivePerception::setCameraPose(int c, const Eigen::Isometry3d& X_BC) {
 
 bool LivePerception::lookup(const JointStateHistory& history, double t_s, double max_hold_s,
                             Eigen::Ref<Eigen::VectorXd> q) {
-  const HistoryLookup r = history.sample(t_s, q, max_hold_s);
+  const HistoryLookup r = history.sample(t_s, q, max_hold_s, t_s + max_hold_s + kStateWaitS);
   return r == HistoryLookup::Interpolated || r == HistoryLookup::Held;
 }
 

@@ -6,6 +6,7 @@
 // shorter arc (a driver may wrap its angle between two samples).
 // A ring of fixed capacity: no allocation after construction. Not thread-safe.
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "setik/robot_model.hpp"
@@ -31,8 +32,10 @@ class JointStateHistory {
   // non-finite values, is rejected (false); one at the newest sample's time replaces it.
   bool push(double t_s, const Eigen::Ref<const Eigen::VectorXd>& q);
   // q at t_s into q_out (size dof()). After the newest sample by at most max_hold_s the
-  // newest is returned (Held); q_out is untouched for TooOld, TooNew and Empty.
-  HistoryLookup sample(double t_s, Eigen::Ref<Eigen::VectorXd> q_out, double max_hold_s = 0.0) const;
+  // newest is returned (Held); q_out is untouched for TooOld, TooNew and Empty. Samples stamped
+  // after horizon_s are ignored, as if not received yet (a lookup decided by stamps alone).
+  HistoryLookup sample(double t_s, Eigen::Ref<Eigen::VectorXd> q_out, double max_hold_s = 0.0,
+                       double horizon_s = std::numeric_limits<double>::infinity()) const;
 
   bool empty() const { return size_ == 0; }
   int size() const { return size_; }

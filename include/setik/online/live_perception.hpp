@@ -57,16 +57,17 @@ class LivePerception {
   // The same with the joint state at the capture time already looked up by the caller (who
   // may hold the history under a lock only for the lookup).
   FrameOutcome perceiveAt(int c, const DepthFrame& frame, const Eigen::Ref<const Eigen::VectorXd>& q_at_capture);
-  // The lookup perceive() does: q at t_s, or false when the history does not cover it.
+  // The lookup perceive() does: q at t_s, or false when the history does not cover it. States
+  // stamped after t_s + max_hold_s + kStateWaitS do not count, so the result is decided by the
+  // states' stamps: the two around t_s interpolated when the later one is stamped within that
+  // horizon, else the newest before t_s held (within max_hold_s).
   static bool lookup(const JointStateHistory& history, double t_s, double max_hold_s, Eigen::Ref<Eigen::VectorXd> q);
 
   // A frame arrives before the joint state that follows its capture time when the state is
-  // delayed. A live caller waits for that state — interpolating the two around the capture
-  // time instead of holding the older one — until the clock passes the capture time by
-  // max_hold_s + kStateWaitS [s]; then it looks up what it has. The result is a function of
-  // the joint states' stamps alone (unless a state is delayed by more than kStateWaitS), so a
-  // recording reproduces it. The wait is long only when the joint states stop, when the
-  // controller refuses to move anyway.
+  // delayed. A live caller waits for that state, until the clock passes the capture time by
+  // max_hold_s + kStateWaitS [s], then looks up what it has: the same result as a lookup from a
+  // recording of the states, unless the state after the capture time came later than that.
+  // The wait is long only when the joint states stop, when the controller refuses to move.
   static constexpr double kStateWaitS = 0.1;
 
   std::span<const ObstacleInput> obstacles() const { return obstacles_; }

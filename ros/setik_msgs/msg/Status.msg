@@ -43,11 +43,12 @@ string[] control_points
 float64[] obstacle_distances # distance of each control point to its closest obstacle point [m]; NaN: none within rho
 bool[] obstacle_unknown      # the point's surroundings could not be seen (treated as occupied)
 float64 compute_time         # [s] wall time of the supervised controller update
-# The inputs as the controller received them (a replay of a bag applies these at this cycle,
-# whenever the recorder received the input topics):
-uint8 inputs_applied         # bit set of INPUT_*; 0: none this cycle
+# The inputs as the controller received them, the latest of each since the previous status (a
+# replay of a bag applies these at this cycle, whenever the recorder received the input topics):
+uint8 inputs_applied         # bit set of INPUT_*; 0: none
 float64[3] input_target      # INPUT_TARGET: the goal point [m, base frame]
 float64[4] input_orientation # INPUT_TARGET: its orientation [w, x, y, z], base frame; all 0: position only
 float64[6] input_twist       # INPUT_TWIST: linear [m/s] then angular [rad/s] velocity, base frame
+time input_twist_stamp       # INPUT_TWIST: when the node received it (its command timeout runs from here)
 float64[] input_jog          # INPUT_JOG: joint velocities in joint_names order [rad/s or m/s]
-time input_stamp             # INPUT_TWIST or INPUT_JOG: when the node received it (its command timeout runs from here)
+time input_jog_stamp         # INPUT_JOG: when the node received it
