@@ -131,7 +131,7 @@ TEST(JointStateHistory, StatesAfterTheHorizonAreIgnored) {
           if (s <= horizon) partial.push(s, trajectory(s));
         q.setConstant(7.0), ref.setConstant(7.0);
         const HistoryLookup r = full.sample(t, q, hold, horizon);
-        const HistoryLookup e = partial.empty() ? HistoryLookup::TooOld : partial.sample(t, ref, hold);
+        const HistoryLookup e = partial.sample(t, ref, hold);
         ASSERT_EQ(r, e) << "t " << t << " horizon " << horizon << " hold " << hold;
         EXPECT_EQ(q, ref) << "t " << t << " horizon " << horizon;
       }

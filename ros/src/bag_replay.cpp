@@ -101,7 +101,7 @@ class Replayer {
     auto rel = [&](const ros::Time& t) { return (t - epoch_).toSec(); };
 
     // One frame of camera c through the perception, at the joint state the history gives for its
-    // capture time; false (counted as skipped) without intrinsics, camera pose or joint state.
+    // capture time; counted as skipped without intrinsics, camera pose or joint state.
     auto perceiveFrame = [&](const PendingFrame& p, const std::optional<online::CameraIntrinsics>& intrinsics) {
       const auto c = static_cast<std::size_t>(p.camera);
       const CameraSession& cs = session_.cameras[c];
@@ -127,7 +127,7 @@ class Replayer {
       }
       if (!ok) {
         ++result.frames_skipped;
-        return false;
+        return;
       }
       ++result.frames_perceived;
       loop.setObstacles(perception.obstacles());
@@ -138,7 +138,6 @@ class Replayer {
           result.summary.closest_approach_s = p.frame.capture_time_s;
           break;
         }
-      return true;
     };
     auto toFrame = [&](std::size_t c, const sensor_msgs::Image& img, PendingFrame& p) {
       p.camera = static_cast<int>(c);
@@ -266,17 +265,16 @@ class Replayer {
           PendingFrame p;
           const ros::Time received = f.next->getTime();
           ++f.next;
-          if (!toFrame(c, *img, p)) return false;
+          if (!toFrame(c, *img, p)) return;  // counted as skipped: not perceived
           // The newest info at the frame's arrival, else the first.
           while (f.info + 1 < f.infos.size() && f.infos[f.info + 1].first <= received) ++f.info;
           std::optional<online::CameraIntrinsics> in;
           if (!f.infos.empty()) in = f.infos[f.info].second;
           statesFor(p.frame.capture_time_s);
           perceiveFrame(p, in);
-          return true;
+          return;
         }
         ++result.frames_missing;
-        return false;
       };
       rosbag::View view(bag_, rosbag::TopicQuery(session_.status_topic));
       for (const rosbag::MessageInstance& m : view) {

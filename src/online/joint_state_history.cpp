@@ -65,17 +65,22 @@ HistoryLookup JointStateHistory::sample(double t_s, Eigen::Ref<Eigen::VectorXd> 
   if (size_ == 0) return HistoryLookup::Empty;
   if (q_out.size() != dof_) throw Error("JointStateHistory::sample", "q_out", "must have " + std::to_string(dof_) + " entries");
   auto at = [&](int i) { return t_[static_cast<std::size_t>(slot(i))]; };
-  // n = the samples stamped at or before the horizon (times are non-decreasing).
+  // The last of samples [0, n) stamped at or before t, given at(0) <= t < at(n − 1) (times
+  // are non-decreasing): a binary search.
+  auto lastAtOrBefore = [&](double t, int n) {
+    int lo = 0, hi = n - 1;  // at(lo) <= t < at(hi)
+    while (hi - lo > 1) {
+      const int mid = (lo + hi) / 2;
+      if (at(mid) <= t) lo = mid;
+      else hi = mid;
+    }
+    return lo;
+  };
+  // n = the samples stamped at or before the horizon.
   int n = size_;
   if (!(at(n - 1) <= horizon_s)) {
     if (!(at(0) <= horizon_s)) return HistoryLookup::TooOld;
-    int lo = 0, hi = n - 1;  // at(lo) <= horizon < at(hi)
-    while (hi - lo > 1) {
-      const int mid = (lo + hi) / 2;
-      if (at(mid) <= horizon_s) lo = mid;
-      else hi = mid;
-    }
-    n = lo + 1;
+    n = lastAtOrBefore(horizon_s, n) + 1;
   }
   const double newest = at(n - 1);
   if (t_s >= newest) {
@@ -83,15 +88,9 @@ HistoryLookup JointStateHistory::sample(double t_s, Eigen::Ref<Eigen::VectorXd> 
     q_out = q_.col(slot(n - 1));
     return t_s == newest ? HistoryLookup::Interpolated : HistoryLookup::Held;
   }
-  if (t_s < oldestTime()) return HistoryLookup::TooOld;
-  // Binary search for the last sample at or before t_s (times are non-decreasing).
-  int lo = 0, hi = n - 1;  // t(lo) <= t_s < t(hi)
-  while (hi - lo > 1) {
-    const int mid = (lo + hi) / 2;
-    if (t_[static_cast<std::size_t>(slot(mid))] <= t_s) lo = mid;
-    else hi = mid;
-  }
-  const int a = slot(lo), b = slot(hi);
+  if (t_s < at(0)) return HistoryLookup::TooOld;
+  const int lo = lastAtOrBefore(t_s, n);
+  const int a = slot(lo), b = slot(lo + 1);
   const double ta = t_[static_cast<std::size_t>(a)], tb = t_[static_cast<std::size_t>(b)];
   const double w = (t_s - ta) / (tb - ta);
   for (int j = 0; j < dof_; ++j) {
