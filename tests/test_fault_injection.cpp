@@ -92,7 +92,7 @@ struct StopFigures {
   double t_detect = -1, t_zero = -1, t_resume = -1;
   double v0 = 0;          // peak commanded joint speed just before the stop [rad/s]
   double ee_travel = 0;   // end-effector travel from detection until at rest [m]
-  double max_joint_travel_ratio = 0;  // joint travel / (v·(v0/2a + 2dt + lag)) — must be ≤ 1
+  double max_joint_travel_ratio = 0;  // joint travel / (v·(T/2 + 2dt + lag)) — must be ≤ 1
 };
 
 // A faulty frame reaches perception the camera's latency after its capture (kinect_v2: 50 ms).
@@ -101,7 +101,8 @@ double captureToUse(const Result& r) { return r.scenario.cameras.at(0).latency_s
 // Checks the stop after kFaultStart against the deceleration bound and returns its figures.
 StopFigures checkStop(const Result& r, const char* label, double max_latency_s, bool expect_resume = true) {
   StopFigures f;
-  const double a = r.scenario.safety.supervisor.max_deceleration_rad_s2;
+  const Eigen::VectorXd a = r.scenario.safety.supervisor.stopDecelerations(
+      r.scenario.controller.resolvedAccelerationLimits(*r.scenario.model));
   const double dt = 1.0 / r.scenario.control_rate_hz;
   const double lag = r.scenario.arm.velocity_lag_s;
   const auto& joints = r.scenario.model->joints();
@@ -121,9 +122,10 @@ StopFigures checkStop(const Result& r, const char* label, double max_latency_s, 
     }
     if (f.t_detect >= 0 && f.t_zero < 0) {
       // bounded deceleration, joint by joint, direction kept
-      for (const auto& j : joints) {
+      for (std::size_t i = 0; i < joints.size(); ++i) {
+        const auto& j = joints[i];
         const double prev = r.at(k - 1, "qdot_" + j.name), now = r.at(k, "qdot_" + j.name);
-        EXPECT_LE(std::abs(prev - now), a * dt + 1e-9) << label << " " << j.name << " t = " << t;
+        EXPECT_LE(std::abs(prev - now), a[static_cast<int>(i)] * dt + 1e-9) << label << " " << j.name << " t = " << t;
         EXPECT_GE(prev * now, 0.0) << label << " direction flipped, " << j.name;
       }
       if (r.peakSpeed(k) == 0.0) {
@@ -140,7 +142,11 @@ StopFigures checkStop(const Result& r, const char* label, double max_latency_s, 
   EXPECT_LE(f.t_detect, kFaultStart + max_latency_s) << label;
   EXPECT_GT(f.v0, 0.1) << label << ": the arm was not moving, the test would prove nothing";
   EXPECT_GT(f.t_zero, 0) << label;
-  EXPECT_LE(f.t_zero - f.t_detect, f.v0 / a + dt + 1e-9) << label;
+  // The stop's duration: the joint slowest to stop at its bound decides (uniform scale).
+  double t_stop = 0;
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    t_stop = std::max(t_stop, std::abs(r.at(k_detect - 1, "qdot_" + joints[i].name)) / a[static_cast<int>(i)]);
+  EXPECT_LE(f.t_zero - f.t_detect, t_stop + dt + 1e-9) << label;
   // Travel while stopping (true q, until the lagging arm is at rest: +10 lag constants).
   const std::size_t k_rest = std::min(r.log.numRows() - 1, k_zero + static_cast<std::size_t>(10 * lag / dt) + 1);
   Eigen::Vector3d e0(r.at(k_detect, "ee_x"), r.at(k_detect, "ee_y"), r.at(k_detect, "ee_z"));
@@ -152,9 +158,9 @@ StopFigures checkStop(const Result& r, const char* label, double max_latency_s, 
     const double v_arm = std::abs(r.at(k_detect, "q_" + j.name) - r.at(k_detect - 1, "q_" + j.name)) / dt;
     const double v = std::max(v_cmd, v_arm);
     const double travel = std::abs(r.at(k_rest, "q_" + j.name) - r.at(k_detect, "q_" + j.name));
-    // uniform scaling: every joint reaches zero together after v0/a (the peak joint
-    // decelerating at a), so joint j travels v_j·v0/(2a), plus the rounding and the lag
-    const double bound = v * (f.v0 / (2 * a) + 2 * dt + lag) + 1e-4;
+    // uniform scaling: every joint reaches zero together after t_stop, so joint j travels
+    // v_j·t_stop/2, plus the rounding and the lag
+    const double bound = v * (t_stop / 2 + 2 * dt + lag) + 1e-4;
     if (travel / bound > 1.0)
       std::printf("  %s: v_cmd %.4f v_arm %.4f travel %.5f bound %.5f\n", j.name.c_str(), v_cmd, v_arm, travel, bound);
     f.max_joint_travel_ratio = std::max(f.max_joint_travel_ratio, travel / bound);

@@ -48,7 +48,13 @@ struct Rig {
   double t = 0.0;
   int goal = ctrl.taskIndex("ee_position");
 
-  explicit Rig(SafetyConfig c = {}) : cfg(c), safety(ctrl, c) {
+  // The rig's controller has no acceleration bound, so the stop's deceleration is set.
+  static SafetyConfig withDeceleration() {
+    SafetyConfig c;
+    c.max_deceleration_rad_s2 = 3.0;
+    return c;
+  }
+  explicit Rig(SafetyConfig c = withDeceleration()) : cfg(c), safety(ctrl, c) {
     in.goals[static_cast<std::size_t>(goal)].desired = Eigen::Vector3d(0.5, 0.4, 0.7);
   }
   // One cycle; `fresh` = a new frame arrived this cycle (stamps = t).
@@ -107,7 +113,7 @@ TEST(SafetySupervisor, StalePerceptionStopsWithBoundedDecelerationHoldsAndResume
       // every joint decelerates at most at the bound, the direction is that of the last command
       for (int j = 0; j < 7; ++j) {
         EXPECT_LE(std::abs(r.out.qdot[j]), std::abs(prev[j]) + 1e-12);
-        EXPECT_LE(std::abs(prev[j] - r.out.qdot[j]), r.cfg.max_deceleration_rad_s2 * kDt + 1e-9);
+        EXPECT_LE(std::abs(prev[j] - r.out.qdot[j]), r.safety.stopDeceleration()[j] * kDt + 1e-9);
       }
       if (r.out.qdot.norm() > 0) { EXPECT_NEAR(cosine(r.out.qdot, prev), 1.0, 1e-12); }
       if (r.out.qdot.norm() == 0 && t_zero < 0) t_zero = now;
@@ -116,9 +122,11 @@ TEST(SafetySupervisor, StalePerceptionStopsWithBoundedDecelerationHoldsAndResume
   }
   ASSERT_GT(t_stale, 0);
   ASSERT_GT(t_zero, 0);
-  // from the last command's speed to 0 at max_deceleration_rad_s2 (one cycle of rounding)
-  EXPECT_LE(t_zero - t_stale, m0 / r.cfg.max_deceleration_rad_s2 + kDt + 1e-9);
-  EXPECT_GE(t_zero - t_stale, m0 / r.cfg.max_deceleration_rad_s2 - 2 * kDt);
+  // from the last command's speed to 0, the joint slowest to stop at its bound deciding (one
+  // cycle of rounding)
+  const double t_stop = (v0.array().abs() / r.safety.stopDeceleration().array()).maxCoeff();
+  EXPECT_LE(t_zero - t_stale, t_stop + kDt + 1e-9);
+  EXPECT_GE(t_zero - t_stale, t_stop - 2 * kDt);
   EXPECT_EQ(r.out.safety.state, SafetyState::Holding);
   EXPECT_EQ(r.out.qdot.norm(), 0.0);
   EXPECT_GT(r.out.safety.perception_age_s, 0.9);
@@ -174,11 +182,12 @@ TEST(SafetySupervisor, UnknownSurroundingsOfAControlPointStopTheArm) {
     EXPECT_TRUE(r.out.safety.reasons & safety_reason::kObstacleUnknown);
     EXPECT_EQ(r.out.safety.unknown_points, 1);
     EXPECT_EQ(r.out.safety.first_unknown_point, 1);
-    for (int j = 0; j < 7; ++j) EXPECT_LE(std::abs(prev[j] - r.out.qdot[j]), r.cfg.max_deceleration_rad_s2 * kDt + 1e-9);
+    for (int j = 0; j < 7; ++j) EXPECT_LE(std::abs(prev[j] - r.out.qdot[j]), r.safety.stopDeceleration()[j] * kDt + 1e-9);
     prev = r.out.qdot;
     ++cycles;
   }
-  EXPECT_LE(cycles, static_cast<int>(std::ceil(v0.lpNorm<Eigen::Infinity>() / (r.cfg.max_deceleration_rad_s2 * kDt))) + 1);
+  const double t_stop = (v0.array().abs() / r.safety.stopDeceleration().array()).maxCoeff();
+  EXPECT_LE(cycles, static_cast<int>(std::ceil(t_stop / kDt)) + 1);
   for (int k = 0; k < 10; ++k) {
     EXPECT_EQ(r.step(), Status::Stopping);
     EXPECT_EQ(r.out.safety.state, SafetyState::Holding);
@@ -356,6 +365,53 @@ TEST(SafetySupervisor, JointStateJumpsBeyondTheVelocityLimitsAreRefused) {
   EXPECT_EQ(r.out.safety.worst_joint_jump, 3);
 }
 
+// By default a stop brakes each joint at the controller's acceleration limit: as hard as the
+// commands may accelerate it, so a stop travels no farther than the arm's own speed changes
+// allow. The reference: the URDF's velocity limits over ControllerConfig's documented
+// acceleration time.
+TEST(SafetySupervisor, ADefaultStopBrakesAtTheControllersAccelerationLimits) {
+  RobotModelPtr model = testing::jaco();
+  ControllerConfig cfg = paperCaseStudy1(*model);
+  cfg.acceleration_time_s = 0.1;
+  Controller ctrl(model, cfg);
+  SafetySupervisor safety(ctrl);
+  ASSERT_EQ(safety.stopDeceleration().size(), 7);
+  for (int j = 0; j < 7; ++j)
+    EXPECT_NEAR(safety.stopDeceleration()[j], model->joints()[static_cast<std::size_t>(j)].velocity / 0.1, 1e-12);
+
+  // Driven toward a far goal, then stopped: the stop lasts as long as its most loaded joint
+  // needs at that limit, max_j |v_j| / a_j (one cycle of rounding either way).
+  ControlInput in = ctrl.makeInput();
+  ControlOutput out = ctrl.makeOutput();
+  in.goals[static_cast<std::size_t>(ctrl.taskIndex("ee_position"))].desired = Eigen::Vector3d(0.5, 0.4, 0.7);
+  Eigen::VectorXd q = testing::jacoHome();
+  double t = 0, t_stop = 0;
+  int stop = 0;
+  for (int k = 0; k < 200; ++k) {
+    in.time_s = t;
+    in.q = q;
+    for (auto& o : in.obstacles) o.stamp_s = t;
+    if (k == 100)
+      for (int j = 0; j < 7; ++j)
+        t_stop = std::max(t_stop, std::abs(out.qdot[j]) / (model->joints()[static_cast<std::size_t>(j)].velocity / 0.1));
+    safety.requestStop(k >= 100);
+    safety.update(ctrl, in, out);
+    if (k >= 100 && out.qdot.norm() > 0) ++stop;
+    q += out.qdot * kDt;
+    t += kDt;
+  }
+  ASSERT_GT(t_stop, 3 * kDt);  // the arm was moving
+  EXPECT_GE(stop, t_stop / kDt - 1);
+  EXPECT_LE(stop, t_stop / kDt + 1);
+  EXPECT_EQ(out.qdot.norm(), 0.0);
+
+  // Without an acceleration limit in the controller, a default stop is immediate.
+  cfg.acceleration_time_s = 0.0;
+  Controller free_ctrl(model, cfg);
+  SafetySupervisor free_safety(free_ctrl);
+  EXPECT_TRUE(std::isinf(free_safety.stopDeceleration().minCoeff()));
+}
+
 // While stopping along the last direction, no joint is carried across its position limit.
 TEST(SafetySupervisor, StopNeverCrossesAJointLimit) {
   RobotModelPtr model = testing::jaco();
@@ -515,6 +571,10 @@ TEST(SafetySupervisor, ConfigValidationNamesTheField) {
   c = {};
   c.max_deceleration_rad_s2 = kNaN;
   EXPECT_THROW(c.validate(), Error);
+  c.max_deceleration_rad_s2 = -1.0;
+  EXPECT_THROW(c.validate(), Error);
+  c.max_deceleration_rad_s2 = 0.0;  // the controller's acceleration limits
+  EXPECT_NO_THROW(c.validate());
   c = {};
   c.jump_ratio = 0.5;
   EXPECT_THROW(c.validate(), Error);

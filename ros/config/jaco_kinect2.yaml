@@ -37,5 +37,5 @@ perception:
 
 safety:
   perception_timeout_s: 0.1      # the Kinect's frames must be younger than this at every cycle
-  max_deceleration_rad_s2: 3.0
+  max_deceleration_rad_s2: 0      # stop at the controller's acceleration limits (the arm brakes as hard as it may speed up)
   max_acceleration_rad_s2: 1.0

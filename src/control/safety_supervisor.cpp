@@ -43,7 +43,9 @@ void SafetyConfig::validate(const std::string& source) const {
     if (!std::isfinite(v) || v <= 0) throw Error(source, std::string("safety.") + field, "must be finite and > 0");
   };
   positive(perception_timeout_s, "perception_timeout_s");
-  positive(max_deceleration_rad_s2, "max_deceleration_rad_s2");
+  if (std::isnan(max_deceleration_rad_s2) || max_deceleration_rad_s2 < 0)
+    throw Error(source, "safety.max_deceleration_rad_s2",
+                "must be > 0, or 0 for the controller's acceleration limits");
   positive(max_acceleration_rad_s2, "max_acceleration_rad_s2");
   if (!std::isfinite(jump_ratio) || jump_ratio < 1.0)
     throw Error(source, "safety.jump_ratio", "must be finite and >= 1 (1 = exactly the velocity limits)");
@@ -54,12 +56,19 @@ void SafetyConfig::validate(const std::string& source) const {
     if (!std::isfinite(v) || v < 0) throw Error(source, std::string("safety.") + field, "must be finite and >= 0");
 }
 
+Eigen::VectorXd SafetyConfig::stopDecelerations(const Eigen::VectorXd& acceleration_limits_rad_s2) const {
+  if (max_deceleration_rad_s2 > 0)
+    return Eigen::VectorXd::Constant(acceleration_limits_rad_s2.size(), max_deceleration_rad_s2);
+  return acceleration_limits_rad_s2;
+}
+
 SafetySupervisor::SafetySupervisor(const Controller& controller, SafetyConfig config)
     : config_(config) {
   config_.validate();
   n_ = controller.dof();
   num_points_ = controller.numControlPoints();
   qdot_max_ = controller.velocityLimits();
+  decel_ = config_.stopDecelerations(controller.accelerationLimits());
   lower_.resize(n_);
   upper_.resize(n_);
   continuous_.resize(n_);
@@ -125,15 +134,16 @@ Status SafetySupervisor::refuseCycle(Controller& controller, double time_s, std:
 
 // Bounded-deceleration stop along the last command's direction.
 void SafetySupervisor::stopStep(const ControlInput& in, ControlOutput& out, double dt) {
-  const double m = qdot_last_.lpNorm<Eigen::Infinity>();
-  double envelope = std::max(0.0, m - config_.max_deceleration_rad_s2 * dt);
-  double s = m > 0 ? envelope / m : 0.0;
+  // The scale falls by the least of a_j·dt / |v_j|: every joint slows by at most a_j·dt.
+  double drop = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < n_; ++j)
+    if (qdot_last_[j] != 0.0) drop = std::min(drop, decel_[j] * dt / std::abs(qdot_last_[j]));
+  double s = std::max(0.0, 1.0 - drop);
   // Position-limit guard: never carry a joint across its limit while stopping; decelerate
   // harder when the bounded stop would not end before it (same direction, smaller scale).
   // In steps of dt, a joint commanded v now and then slowed by a·dt a cycle moves at most
   // v·dt + v²/(2a) + v·dt/2 (this cycle, then the staircase above the ramp's triangle), so
   // v must keep that within the room: v <= a·(−1.5·dt + sqrt((1.5·dt)² + 2·room/a)).
-  const double a = config_.max_deceleration_rad_s2;
   for (int j = 0; j < n_ && s > 0; ++j) {
     const double v = qdot_last_[j];
     if (v == 0.0 || continuous_[j]) continue;
@@ -143,12 +153,14 @@ void SafetySupervisor::stopStep(const ControlInput& in, ControlOutput& out, doub
       s = 0.0;
       break;
     }
+    const double a = decel_[j];
+    if (!std::isfinite(a)) continue;  // it stops within this cycle
     const double h = 1.5 * dt;
     const double v_ok = a * (std::sqrt(h * h + 2.0 * room / a) - h);
     s = std::min(s, v_ok / std::abs(v));
   }
   out.qdot = qdot_last_ * s;
-  envelope = out.qdot.lpNorm<Eigen::Infinity>();
+  const double envelope = out.qdot.lpNorm<Eigen::Infinity>();
   out.velocity_scale = s;
   out.safety.speed_envelope_rad_s = envelope;
   out.safety.state = envelope > 0 ? SafetyState::Stopping : SafetyState::Holding;

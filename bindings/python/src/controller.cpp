@@ -303,7 +303,7 @@ void bindSafety(py::module_& m) {
   py::class_<SafetyConfig> sc(m, "SafetyConfig", "Fault handling of the SafetySupervisor (docs/safety.md).");
   Fields<SafetyConfig>(sc)
       .field("perception_timeout_s", &SafetyConfig::perception_timeout_s, "Max age of the newest obstacle data [s].")
-      .field("max_deceleration_rad_s2", &SafetyConfig::max_deceleration_rad_s2, "[rad/s²] per joint while stopping.")
+      .field("max_deceleration_rad_s2", &SafetyConfig::max_deceleration_rad_s2, "[rad/s²] per joint while stopping; 0 = the controller's acceleration limits.")
       .field("max_acceleration_rad_s2", &SafetyConfig::max_acceleration_rad_s2, "[rad/s²] of the largest joint speed while resuming.")
       .field("jump_ratio", &SafetyConfig::jump_ratio, "Tolerance factor on q̇max·Δt for the jump check.")
       .field("jump_abs_rad", &SafetyConfig::jump_abs_rad, "Plus this absolute tolerance [rad|m].")

@@ -27,9 +27,11 @@
 //     TaskDiagnostics::push_rate), is a stop too. Inside its band it may be pushed: it is
 //     still in its valid set.
 //  3. The controller runs (its diagnostics stay available). If it refuses the cycle, q̇ = 0.
-//  4. On a perception fault: stop with bounded deceleration — q̇ = s·q̇_last with the largest
-//     joint speed reduced by at most max_deceleration_rad_s2·dt per cycle (every joint decelerates at
-//     ≤ max_deceleration_rad_s2, the direction is kept); harder only when a joint would otherwise
+//  4. On a perception fault: stop with bounded deceleration — q̇ = s·q̇_last, s falling each cycle
+//     as fast as every joint's deceleration bound allows (the direction is kept). The bound is
+//     the controller's acceleration limit of each joint (the arm brakes as hard as the commands
+//     may accelerate it, so a stop never travels farther than the motion that led to it), or
+//     max_deceleration_rad_s2 for every joint when that is set; harder only when a joint would otherwise
 //     cross its stop limit: the safety threshold of its joint-limit task where the hierarchy
 //     has one (an actuator's lag carries a joint on a little after its command has stopped;
 //     the task's margin takes that), else its position limit. Then hold q̇ = 0 until the
@@ -56,7 +58,9 @@ class Controller;
 
 struct SafetyConfig {
   double perception_timeout_s = 0.100;  // max age of the newest obstacle data [s]
-  double max_deceleration_rad_s2 = 3.0;        // [rad/s²] per joint while stopping (uniform scale)
+  // [rad/s²] per joint while stopping; 0 = each joint's acceleration limit in the controller
+  // (ControllerConfig::acceleration_limits); +inf limits there stop that joint at once.
+  double max_deceleration_rad_s2 = 0.0;
   double max_acceleration_rad_s2 = 1.0;        // [rad/s²] of the largest joint speed while resuming
   double jump_ratio = 1.5;              // tolerance factor on q̇max·Δt for the jump check
   double jump_abs_rad = 0.01;           // plus this absolute tolerance [rad|m]
@@ -67,6 +71,9 @@ struct SafetyConfig {
   double evading_speed_mps = 0.001;     // inside σ_m, J q̇ above this counts as evading [m/s]
   double pushed_tolerance = 0.005;      // an inserted task driven the wrong way faster than this
                                         // (units of its σ per s) stops the arm
+  // The deceleration bound of each joint while stopping [rad/s²], given the controller's
+  // acceleration limits (Controller::accelerationLimits()).
+  Eigen::VectorXd stopDecelerations(const Eigen::VectorXd& acceleration_limits_rad_s2) const;
   // Throws setik::Error(source, "safety.<field>", reason).
   void validate(const std::string& source = "safety config") const;
 };
@@ -94,6 +101,8 @@ class SafetySupervisor {
   const SafetyConfig& config() const { return config_; }
   SafetyState state() const { return state_; }
   const Eigen::VectorXd& lastCommand() const { return qdot_last_; }
+  // The deceleration bound of each joint while stopping [rad/s²] (see max_deceleration_rad_s2).
+  const Eigen::VectorXd& stopDeceleration() const { return decel_; }
 
  private:
   Status refuse(Controller& controller, ControlOutput& out, Status status, double time);
@@ -103,6 +112,7 @@ class SafetySupervisor {
   int n_ = 0;
   int num_points_ = 0;
   Eigen::VectorXd qdot_max_, lower_, upper_;  // lower_/upper_: the stop limits (see 4. above)
+  Eigen::VectorXd decel_;                      // per joint, while stopping [rad/s²]
   Eigen::Array<bool, Eigen::Dynamic, 1> continuous_;
   std::vector<int> obstacle_tasks_;      // indices of the controller's obstacle tasks
   std::vector<double> obstacle_sigma_m_; // their physical distances σ_m [m]

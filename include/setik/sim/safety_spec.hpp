@@ -5,7 +5,7 @@
 //   safety:
 //     enabled: true                    # false: the bare Controller (for comparisons only)
 //     perception_timeout_s: 0.1
-//     max_deceleration_rad_s2: 3.0
+//     max_deceleration_rad_s2: 0       # 0: the controller's acceleration limits
 //     max_acceleration_rad_s2: 1.0
 //     jump_ratio: 1.5
 //     jump_abs_rad: 0.01
