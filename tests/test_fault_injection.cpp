@@ -1,9 +1,11 @@
 // Fault injection in closed-loop simulation: short runs of case study 1 (the arm
 // travelling from Home toward p1, nobody near) with each fault of the scenario `faults:`
 // section, read back from the run's log and summary. The references are physical and
-// independent of the supervisor's code: the configured deceleration bound (every commanded
-// joint speed falls by ≤ a·dt per cycle), the travel it allows (v²/2a plus the arm's lag), the
-// joint limits, finiteness, and the truth geometry that SimulationRun measures.
+// independent of the supervisor's code: the deceleration bound a_j of each joint (the URDF's
+// velocity limit over the controller's acceleration time; every commanded joint speed falls by
+// ≤ a_j·dt per cycle), the stop's duration and travel it allows (T = max_j v_j/a_j, v_j·T/2
+// plus the arm's lag), the joint limits, finiteness, and the truth geometry that
+// SimulationRun measures.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -101,11 +103,16 @@ double captureToUse(const Result& r) { return r.scenario.cameras.at(0).latency_s
 // Checks the stop after kFaultStart against the deceleration bound and returns its figures.
 StopFigures checkStop(const Result& r, const char* label, double max_latency_s, bool expect_resume = true) {
   StopFigures f;
-  const Eigen::VectorXd a = r.scenario.safety.supervisor.stopDecelerations(
-      r.scenario.controller.resolvedAccelerationLimits(*r.scenario.model));
   const double dt = 1.0 / r.scenario.control_rate_hz;
   const double lag = r.scenario.arm.velocity_lag_s;
   const auto& joints = r.scenario.model->joints();
+  // The default stop: each joint at the controller's acceleration limit, its velocity limit
+  // over acceleration_time_s (the scenario sets neither limit).
+  EXPECT_EQ(r.scenario.safety.supervisor.max_deceleration_rad_s2, 0.0);
+  EXPECT_EQ(r.scenario.controller.velocity_limits.size() + r.scenario.controller.acceleration_limits.size(), 0u);
+  Eigen::VectorXd a(static_cast<int>(joints.size()));
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    a[static_cast<int>(i)] = joints[i].velocity / r.scenario.controller.acceleration_time_s;
   std::size_t k_detect = 0, k_zero = 0;
   for (std::size_t k = 1; k < r.log.numRows(); ++k) {
     const double t = r.at(k, "t_s");

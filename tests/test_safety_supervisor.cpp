@@ -258,7 +258,7 @@ TEST(SafetySupervisor, AnObstacleAtContactDistanceStopsTheArm) {
     EXPECT_EQ(r.status[static_cast<std::size_t>(k)], Status::Stopping) << k;
     EXPECT_TRUE(r.reasons[static_cast<std::size_t>(k)] & safety_reason::kObstacleInside) << k;
   }
-  EXPECT_EQ(r.last_qdot.norm(), 0.0);  // 30 cycles at 3 rad/s² stop any Jaco joint speed
+  EXPECT_EQ(r.last_qdot.norm(), 0.0);  // 30 cycles at its acceleration limits stop any Jaco joint
 }
 
 TEST(SafetySupervisor, InsideThePhysicalDistanceTheArmKeepsEvading) {
@@ -394,9 +394,16 @@ TEST(SafetySupervisor, ADefaultStopBrakesAtTheControllersAccelerationLimits) {
     if (k == 100)
       for (int j = 0; j < 7; ++j)
         t_stop = std::max(t_stop, std::abs(out.qdot[j]) / (model->joints()[static_cast<std::size_t>(j)].velocity / 0.1));
+    const Eigen::VectorXd prev = out.qdot;
     safety.requestStop(k >= 100);
     safety.update(ctrl, in, out);
-    if (k >= 100 && out.qdot.norm() > 0) ++stop;
+    if (k >= 100 && out.qdot.norm() > 0) {
+      ++stop;
+      EXPECT_NEAR(cosine(out.qdot, prev), 1.0, 1e-12);  // the direction is kept
+    }
+    if (k >= 100)  // no joint slows by more than its limit in a cycle
+      for (int j = 0; j < 7; ++j)
+        EXPECT_LE(std::abs(prev[j] - out.qdot[j]), model->joints()[static_cast<std::size_t>(j)].velocity / 0.1 * kDt + 1e-9);
     q += out.qdot * kDt;
     t += kDt;
   }
@@ -410,6 +417,52 @@ TEST(SafetySupervisor, ADefaultStopBrakesAtTheControllersAccelerationLimits) {
   Controller free_ctrl(model, cfg);
   SafetySupervisor free_safety(free_ctrl);
   EXPECT_TRUE(std::isinf(free_safety.stopDeceleration().minCoeff()));
+}
+
+// A joint without an acceleration limit (+inf) among joints with one: the others' bounds keep
+// it moving while the arm stops, and it must still not cross its position limit.
+TEST(SafetySupervisor, AJointWithoutABoundStopsShortOfItsLimit) {
+  RobotModelPtr model = testing::jaco();
+  ControllerConfig cfg;
+  cfg.control_points = {};
+  PostureTaskConfig posture;
+  posture.gain_per_s = 50.0;  // every joint at its velocity limit
+  posture.q_desired = testing::jacoHome();
+  posture.q_desired[1] = model->upperLimits()[1] + 1.0;  // beyond joint 2's upper limit
+  for (int j = 0; j < 7; ++j)
+    if (j != 1) posture.q_desired[j] += 1.0;  // the others move too
+  cfg.levels.push_back({"posture", {posture}});
+  cfg.acceleration_limits = Eigen::VectorXd::Constant(7, 0.5);  // a long stop: ~1.5 s from 0.84 rad/s
+  cfg.acceleration_limits[1] = std::numeric_limits<double>::infinity();
+  Controller ctrl(model, cfg);
+  SafetySupervisor safety(ctrl);  // default: the controller's limits
+  ControlInput in = ctrl.makeInput();
+  ControlOutput out = ctrl.makeOutput();
+  Eigen::VectorXd q = testing::jacoHome();
+  q[1] = model->upperLimits()[1] - 0.3;
+  double t = 0, q_max = q[1], room = 0, t_bounded = 0, v2 = 0;
+  bool stop = false;
+  for (int k = 0; k < 600; ++k) {
+    in.time_s = t;
+    in.q = q;
+    if (!stop && q[1] >= model->upperLimits()[1] - 0.01) {  // about 1.5 cycles from the limit
+      stop = true;
+      room = model->upperLimits()[1] - q[1];
+      v2 = out.qdot[1];
+      for (int j = 0; j < 7; ++j)
+        if (j != 1) t_bounded = std::max(t_bounded, std::abs(out.qdot[j]) / 0.5);
+    }
+    safety.requestStop(stop);
+    safety.update(ctrl, in, out);
+    q += out.qdot * kDt;
+    q_max = std::max(q_max, q[1]);
+    t += kDt;
+  }
+  ASSERT_TRUE(stop);
+  // Not trivial: along the bounded joints' stop, joint 2 would have travelled past its limit.
+  EXPECT_GT(v2 * t_bounded / 2, 5 * room);
+  EXPECT_LE(q_max, model->upperLimits()[1]);
+  EXPECT_EQ(out.qdot.norm(), 0.0);
 }
 
 // While stopping along the last direction, no joint is carried across its position limit.

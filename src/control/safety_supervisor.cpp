@@ -43,9 +43,9 @@ void SafetyConfig::validate(const std::string& source) const {
     if (!std::isfinite(v) || v <= 0) throw Error(source, std::string("safety.") + field, "must be finite and > 0");
   };
   positive(perception_timeout_s, "perception_timeout_s");
-  if (std::isnan(max_deceleration_rad_s2) || max_deceleration_rad_s2 < 0)
+  if (!std::isfinite(max_deceleration_rad_s2) || max_deceleration_rad_s2 < 0)
     throw Error(source, "safety.max_deceleration_rad_s2",
-                "must be > 0, or 0 for the controller's acceleration limits");
+                "must be finite and > 0, or 0 for the controller's acceleration limits");
   positive(max_acceleration_rad_s2, "max_acceleration_rad_s2");
   if (!std::isfinite(jump_ratio) || jump_ratio < 1.0)
     throw Error(source, "safety.jump_ratio", "must be finite and >= 1 (1 = exactly the velocity limits)");
@@ -134,10 +134,12 @@ Status SafetySupervisor::refuseCycle(Controller& controller, double time_s, std:
 
 // Bounded-deceleration stop along the last command's direction.
 void SafetySupervisor::stopStep(const ControlInput& in, ControlOutput& out, double dt) {
-  // The scale falls by the least of a_j·dt / |v_j|: every joint slows by at most a_j·dt.
+  // The scale falls by the least of a_j·dt / |v_j|: every joint slows by at most a_j·dt (a
+  // joint without a bound, a_j = +inf, sets none; when no moving joint has one, s = 0 at once).
   double drop = std::numeric_limits<double>::infinity();
   for (int j = 0; j < n_; ++j)
-    if (qdot_last_[j] != 0.0) drop = std::min(drop, decel_[j] * dt / std::abs(qdot_last_[j]));
+    if (qdot_last_[j] != 0.0 && std::isfinite(decel_[j]))
+      drop = std::min(drop, decel_[j] * dt / std::abs(qdot_last_[j]));
   double s = std::max(0.0, 1.0 - drop);
   // Position-limit guard: never carry a joint across its limit while stopping; decelerate
   // harder when the bounded stop would not end before it (same direction, smaller scale).
@@ -154,9 +156,10 @@ void SafetySupervisor::stopStep(const ControlInput& in, ControlOutput& out, doub
       break;
     }
     const double a = decel_[j];
-    if (!std::isfinite(a)) continue;  // it stops within this cycle
     const double h = 1.5 * dt;
-    const double v_ok = a * (std::sqrt(h * h + 2.0 * room / a) - h);
+    // a = +inf: the bound's limit, v·1.5·dt <= room (the joint could stop at once, but the
+    // others' bounds may keep it moving).
+    const double v_ok = std::isfinite(a) ? a * (std::sqrt(h * h + 2.0 * room / a) - h) : room / h;
     s = std::min(s, v_ok / std::abs(v));
   }
   out.qdot = qdot_last_ * s;

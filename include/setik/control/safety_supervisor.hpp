@@ -30,8 +30,8 @@
 //  4. On a perception fault: stop with bounded deceleration — q̇ = s·q̇_last, s falling each cycle
 //     as fast as every joint's deceleration bound allows (the direction is kept). The bound is
 //     the controller's acceleration limit of each joint (the arm brakes as hard as the commands
-//     may accelerate it, so a stop never travels farther than the motion that led to it), or
-//     max_deceleration_rad_s2 for every joint when that is set; harder only when a joint would otherwise
+//     may accelerate it), or max_deceleration_rad_s2 for every joint when that is set (a
+//     controller without acceleration limits: the stop is immediate); harder only when a joint would otherwise
 //     cross its stop limit: the safety threshold of its joint-limit task where the hierarchy
 //     has one (an actuator's lag carries a joint on a little after its command has stopped;
 //     the task's margin takes that), else its position limit. Then hold q̇ = 0 until the
@@ -59,7 +59,8 @@ class Controller;
 struct SafetyConfig {
   double perception_timeout_s = 0.100;  // max age of the newest obstacle data [s]
   // [rad/s²] per joint while stopping; 0 = each joint's acceleration limit in the controller
-  // (ControllerConfig::acceleration_limits); +inf limits there stop that joint at once.
+  // (ControllerConfig::acceleration_limits; a +inf entry sets no bound, and when no moving
+  // joint has one the stop is immediate).
   double max_deceleration_rad_s2 = 0.0;
   double max_acceleration_rad_s2 = 1.0;        // [rad/s²] of the largest joint speed while resuming
   double jump_ratio = 1.5;              // tolerance factor on q̇max·Δt for the jump check
