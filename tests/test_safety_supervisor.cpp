@@ -365,10 +365,9 @@ TEST(SafetySupervisor, JointStateJumpsBeyondTheVelocityLimitsAreRefused) {
   EXPECT_EQ(r.out.safety.worst_joint_jump, 3);
 }
 
-// By default a stop brakes each joint at the controller's acceleration limit: as hard as the
-// commands may accelerate it, so a stop travels no farther than the arm's own speed changes
-// allow. The reference: the URDF's velocity limits over ControllerConfig's documented
-// acceleration time.
+// By default a stop brakes each joint at the controller's acceleration limit, as hard as the
+// commands may accelerate it. The reference: the URDF's velocity limits over ControllerConfig's
+// documented acceleration time.
 TEST(SafetySupervisor, ADefaultStopBrakesAtTheControllersAccelerationLimits) {
   RobotModelPtr model = testing::jaco();
   ControllerConfig cfg = paperCaseStudy1(*model);
