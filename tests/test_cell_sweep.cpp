@@ -348,6 +348,36 @@ void cellSweep(int n, int runs, double duration_s) {
               r.wall_time_s, wall / std::max(1, r.runs));
 }
 
+// Run 284 of case study 2's 1000-run cell sweep (seed 2027): a person walks in at 1.4 m/s while
+// the held arm evades the occlusion map's unknown space at up to 0.84 rad/s, with a component
+// toward the person, and then stops. Braked at 3 rad/s² for every joint, the stop lasted 0.28 s
+// and its end moved toward the person within 0.10 m: the judge counts violations. Braked at the
+// controller's acceleration limits (the default) it does not. The judge is the reference.
+TEST(CellSweepCaseStudies, AStopAtTheArmsAccelerationLimitsEndsBeforeThePerson) {
+  auto runOne = [](double max_deceleration_rad_s2) {
+    Scenario base = caseStudy(2);
+    base.safety.supervisor.max_deceleration_rad_s2 = max_deceleration_rad_s2;
+    SweepOptions o = cellOptions(2027);
+    o.runs = 1000;
+    o.duration_s = 15.0;
+    o.threads = 1;
+    o.shard_index = 284;
+    o.shard_count = 1000;
+    const SweepResult r = runSweep(base, o);
+    EXPECT_EQ(r.per_run.size(), 1u);
+    EXPECT_EQ(r.per_run.at(0).index, 284);
+    EXPECT_TRUE(r.per_run.at(0).error.empty()) << r.per_run.at(0).error;
+    return r.per_run.at(0).judge;
+  };
+  const auto former = runOne(3.0);
+  EXPECT_GT(former.violations, 0);  // the test can fail: the former stop violates here
+  const auto now = runOne(0.0);
+  EXPECT_EQ(now.violations, 0);
+  std::printf("[cell sweep] case study 2 run 284: stop at 3 rad/s² %ld violation steps, at the acceleration "
+              "limits %ld (%ld breach steps, min separation %.3f m)\n",
+              former.violations, now.violations, now.protective_breaches, now.min_separation_m);
+}
+
 // Short enough for `make test` (8 runs of 5 s: about 35 s each on the 2 shared cores).
 TEST(CellSweepCaseStudies, CaseStudy1Short) { cellSweep(1, 8, 5.0); }
 TEST(CellSweepCaseStudies, CaseStudy2Short) { cellSweep(2, 8, 5.0); }
