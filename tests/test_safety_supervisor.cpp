@@ -113,7 +113,7 @@ TEST(SafetySupervisor, StalePerceptionStopsWithBoundedDecelerationHoldsAndResume
       // every joint decelerates at most at the bound, the direction is that of the last command
       for (int j = 0; j < 7; ++j) {
         EXPECT_LE(std::abs(r.out.qdot[j]), std::abs(prev[j]) + 1e-12);
-        EXPECT_LE(std::abs(prev[j] - r.out.qdot[j]), r.safety.stopDeceleration()[j] * kDt + 1e-9);
+        EXPECT_LE(std::abs(prev[j] - r.out.qdot[j]), r.cfg.max_deceleration_rad_s2 * kDt + 1e-9);
       }
       if (r.out.qdot.norm() > 0) { EXPECT_NEAR(cosine(r.out.qdot, prev), 1.0, 1e-12); }
       if (r.out.qdot.norm() == 0 && t_zero < 0) t_zero = now;
@@ -122,11 +122,9 @@ TEST(SafetySupervisor, StalePerceptionStopsWithBoundedDecelerationHoldsAndResume
   }
   ASSERT_GT(t_stale, 0);
   ASSERT_GT(t_zero, 0);
-  // from the last command's speed to 0, the joint slowest to stop at its bound deciding (one
-  // cycle of rounding)
-  const double t_stop = (v0.array().abs() / r.safety.stopDeceleration().array()).maxCoeff();
-  EXPECT_LE(t_zero - t_stale, t_stop + kDt + 1e-9);
-  EXPECT_GE(t_zero - t_stale, t_stop - 2 * kDt);
+  // from the last command's speed to 0 at max_deceleration_rad_s2 (one cycle of rounding)
+  EXPECT_LE(t_zero - t_stale, m0 / r.cfg.max_deceleration_rad_s2 + kDt + 1e-9);
+  EXPECT_GE(t_zero - t_stale, m0 / r.cfg.max_deceleration_rad_s2 - 2 * kDt);
   EXPECT_EQ(r.out.safety.state, SafetyState::Holding);
   EXPECT_EQ(r.out.qdot.norm(), 0.0);
   EXPECT_GT(r.out.safety.perception_age_s, 0.9);
@@ -182,12 +180,11 @@ TEST(SafetySupervisor, UnknownSurroundingsOfAControlPointStopTheArm) {
     EXPECT_TRUE(r.out.safety.reasons & safety_reason::kObstacleUnknown);
     EXPECT_EQ(r.out.safety.unknown_points, 1);
     EXPECT_EQ(r.out.safety.first_unknown_point, 1);
-    for (int j = 0; j < 7; ++j) EXPECT_LE(std::abs(prev[j] - r.out.qdot[j]), r.safety.stopDeceleration()[j] * kDt + 1e-9);
+    for (int j = 0; j < 7; ++j) EXPECT_LE(std::abs(prev[j] - r.out.qdot[j]), r.cfg.max_deceleration_rad_s2 * kDt + 1e-9);
     prev = r.out.qdot;
     ++cycles;
   }
-  const double t_stop = (v0.array().abs() / r.safety.stopDeceleration().array()).maxCoeff();
-  EXPECT_LE(cycles, static_cast<int>(std::ceil(t_stop / kDt)) + 1);
+  EXPECT_LE(cycles, static_cast<int>(std::ceil(v0.lpNorm<Eigen::Infinity>() / (r.cfg.max_deceleration_rad_s2 * kDt))) + 1);
   for (int k = 0; k < 10; ++k) {
     EXPECT_EQ(r.step(), Status::Stopping);
     EXPECT_EQ(r.out.safety.state, SafetyState::Holding);
@@ -374,9 +371,10 @@ TEST(SafetySupervisor, ADefaultStopBrakesAtTheControllersAccelerationLimits) {
   cfg.acceleration_time_s = 0.1;
   Controller ctrl(model, cfg);
   SafetySupervisor safety(ctrl);
+  Eigen::VectorXd a_ref(7);  // [rad/s²]
+  for (int j = 0; j < 7; ++j) a_ref[j] = model->joints()[static_cast<std::size_t>(j)].velocity / 0.1;
   ASSERT_EQ(safety.stopDeceleration().size(), 7);
-  for (int j = 0; j < 7; ++j)
-    EXPECT_NEAR(safety.stopDeceleration()[j], model->joints()[static_cast<std::size_t>(j)].velocity / 0.1, 1e-12);
+  for (int j = 0; j < 7; ++j) EXPECT_NEAR(safety.stopDeceleration()[j], a_ref[j], 1e-12);
 
   // Driven toward a far goal, then stopped: the stop lasts as long as its most loaded joint
   // needs at that limit, max_j |v_j| / a_j (one cycle of rounding either way).
@@ -392,7 +390,7 @@ TEST(SafetySupervisor, ADefaultStopBrakesAtTheControllersAccelerationLimits) {
     for (auto& o : in.obstacles) o.stamp_s = t;
     if (k == 100)
       for (int j = 0; j < 7; ++j)
-        t_stop = std::max(t_stop, std::abs(out.qdot[j]) / (model->joints()[static_cast<std::size_t>(j)].velocity / 0.1));
+        t_stop = std::max(t_stop, std::abs(out.qdot[j]) / a_ref[j]);
     const Eigen::VectorXd prev = out.qdot;
     safety.requestStop(k >= 100);
     safety.update(ctrl, in, out);
@@ -402,7 +400,7 @@ TEST(SafetySupervisor, ADefaultStopBrakesAtTheControllersAccelerationLimits) {
     }
     if (k >= 100)  // no joint slows by more than its limit in a cycle
       for (int j = 0; j < 7; ++j)
-        EXPECT_LE(std::abs(prev[j] - out.qdot[j]), model->joints()[static_cast<std::size_t>(j)].velocity / 0.1 * kDt + 1e-9);
+        EXPECT_LE(std::abs(prev[j] - out.qdot[j]), a_ref[j] * kDt + 1e-9);
     q += out.qdot * kDt;
     t += kDt;
   }

@@ -56,19 +56,14 @@ void SafetyConfig::validate(const std::string& source) const {
     if (!std::isfinite(v) || v < 0) throw Error(source, std::string("safety.") + field, "must be finite and >= 0");
 }
 
-Eigen::VectorXd SafetyConfig::stopDecelerations(const Eigen::VectorXd& acceleration_limits_rad_s2) const {
-  if (max_deceleration_rad_s2 > 0)
-    return Eigen::VectorXd::Constant(acceleration_limits_rad_s2.size(), max_deceleration_rad_s2);
-  return acceleration_limits_rad_s2;
-}
-
 SafetySupervisor::SafetySupervisor(const Controller& controller, SafetyConfig config)
     : config_(config) {
   config_.validate();
   n_ = controller.dof();
   num_points_ = controller.numControlPoints();
   qdot_max_ = controller.velocityLimits();
-  decel_ = config_.stopDecelerations(controller.accelerationLimits());
+  decel_ = config_.max_deceleration_rad_s2 > 0 ? Eigen::VectorXd::Constant(n_, config_.max_deceleration_rad_s2)
+                                               : controller.accelerationLimits();
   lower_.resize(n_);
   upper_.resize(n_);
   continuous_.resize(n_);

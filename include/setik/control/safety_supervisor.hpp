@@ -72,9 +72,6 @@ struct SafetyConfig {
   double evading_speed_mps = 0.001;     // inside σ_m, J q̇ above this counts as evading [m/s]
   double pushed_tolerance = 0.005;      // an inserted task driven the wrong way faster than this
                                         // (units of its σ per s) stops the arm
-  // The deceleration bound of each joint while stopping [rad/s²], given the controller's
-  // acceleration limits (Controller::accelerationLimits()).
-  Eigen::VectorXd stopDecelerations(const Eigen::VectorXd& acceleration_limits_rad_s2) const;
   // Throws setik::Error(source, "safety.<field>", reason).
   void validate(const std::string& source = "safety config") const;
 };
