@@ -56,6 +56,16 @@ target_link_libraries(setik
           ${OpenCV_LIBS} nlohmann_json::nlohmann_json Threads::Threads fcl embree assimp::assimp)
 target_include_directories(setik SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${console_bridge_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_compile_options(setik PRIVATE -Wall -Wextra)
+# x86-64: the inner loops also come in AVX and AVX-512 builds, chosen at run time by what the
+# CPU supports (include/setik/simd.hpp); without fused multiply-add, so that every build gives
+# the same bits.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_definitions(setik PRIVATE SETIK_X86_DISPATCH)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/render/cast_kernel_avx.cpp
+    PROPERTIES COMPILE_OPTIONS "-mavx;-ffp-contract=off")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/render/cast_kernel_avx512.cpp
+    PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off;-Wno-maybe-uninitialized")  # GCC 12 warns inside its own intrinsics
+endif()
 set_target_properties(setik PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_compile_definitions(setik PRIVATE SETIK_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/setik"
   SETIK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

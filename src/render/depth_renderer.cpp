@@ -6,9 +6,11 @@
 #include <mutex>
 #include <numbers>
 #include <thread>
-#include <type_traits>
 
 #include "setik/error.hpp"
+
+#include "cast_kernel.hpp"
+#include "setik/simd.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -18,6 +20,56 @@
 #endif
 
 namespace setik {
+
+namespace {
+using render_detail::CastConstants;
+using render_detail::CastImage;
+using CastRectFn = void (*)(const CastConstants&, const CastImage&, int, int, int, int);
+
+#if SETIK_RENDER_SSE2
+struct Sse2Ops {
+  using V = __m128d;
+  using M = __m128d;
+  static constexpr int N = 2;
+  static V set1(double x) { return _mm_set1_pd(x); }
+  static V load(const double* p) { return _mm_loadu_pd(p); }
+  static V loadPartial(const double* p, int) { return _mm_load_sd(p); }
+  static V add(V a, V b) { return _mm_add_pd(a, b); }
+  static V sub(V a, V b) { return _mm_sub_pd(a, b); }
+  static V mul(V a, V b) { return _mm_mul_pd(a, b); }
+  static V div(V a, V b) { return _mm_div_pd(a, b); }
+  static V sqrt(V a) { return _mm_sqrt_pd(a); }
+  static M lt(V a, V b) { return _mm_cmplt_pd(a, b); }
+  static M gt(V a, V b) { return _mm_cmpgt_pd(a, b); }
+  static M ge(V a, V b) { return _mm_cmpge_pd(a, b); }
+  static M eq(V a, V b) { return _mm_cmpeq_pd(a, b); }
+  static M unord(V a, V b) { return _mm_cmpunord_pd(a, b); }
+  static M none() { return _mm_setzero_pd(); }
+  static M mor(M a, M b) { return _mm_or_pd(a, b); }
+  static M mnot(M a) { return _mm_xor_pd(a, _mm_castsi128_pd(_mm_set1_epi32(-1))); }
+  static M mandnot(M a, M b) { return _mm_andnot_pd(a, b); }
+  static V select(M m, V p, V q) { return _mm_or_pd(_mm_and_pd(m, p), _mm_andnot_pd(m, q)); }
+  static int bits(M m) { return _mm_movemask_pd(m); }
+  static void storeFloats(float* z, V t) { _mm_storel_pi(reinterpret_cast<__m64*>(z), _mm_cvtpd_ps(t)); }
+};
+void castRectSse2(const CastConstants& k, const CastImage& image, int ua, int ub, int va, int vend) {
+  render_detail::castRect<Sse2Ops>(k, image, ua, ub, va, vend);
+}
+#endif
+
+// The rectangle cast of `level` (nullptr: none, cast one ray at a time).
+CastRectFn castRectFor([[maybe_unused]] SimdLevel level) {
+#if defined(SETIK_X86_DISPATCH)
+  if (level == SimdLevel::Avx512) return render_detail::castRectAvx512;
+  if (level == SimdLevel::Avx) return render_detail::castRectAvx;
+#endif
+#if SETIK_RENDER_SSE2
+  return castRectSse2;
+#else
+  return nullptr;
+#endif
+}
+}  // namespace
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -437,101 +489,50 @@ void DepthRenderer::rasterize(const Primitive& p, int v_begin, int v_end) {
       if (lrow) lrow[u] = id;
     }
   };
-#if SETIK_RENDER_SSE2
-  // Cylinders and boxes, two pixels at a time: the very operations of intersect() (same
-  // order, IEEE double in both lanes, minima/maxima and swaps as the same comparisons), so
-  // every depth is bit-identical to the one-pixel path. A lane off intersect()'s common
-  // branch (NaN ray, ray parallel to the cylinder's axis or to a box face) takes pixel().
-  const bool paired = shape.type == ShapeType::Cylinder || shape.type == ShapeType::Box;
-  const bool is_box = shape.type == ShapeType::Box;
-  // select(m, p, q) = m ? p : q per lane.
-  auto select = [](__m128d m, __m128d p, __m128d q) { return _mm_or_pd(_mm_and_pd(m, p), _mm_andnot_pd(m, q)); };
-  const __m128d ax = _mm_set1_pd(a.x()), ay = _mm_set1_pd(a.y()), az = _mm_set1_pd(a.z());
-  const __m128d bxx = _mm_set1_pd(bx.x()), bxy = _mm_set1_pd(bx.y()), bxz = _mm_set1_pd(bx.z());
-  const __m128d byx = _mm_set1_pd(by.x()), byy = _mm_set1_pd(by.y()), byz = _mm_set1_pd(by.z());
-  const __m128d zero = _mm_setzero_pd(), vzn = _mm_set1_pd(zn);
-  // Per-shape constants, computed by the same expressions as in intersect().
-  double num_lo[3] = {0, 0, 0}, num_hi[3] = {0, 0, 0};  // (-h - o_i), (h - o_i) per slab
-  double cyl_c = 0;
-  if (shape.type == ShapeType::Cylinder) {
-    const double r = shape.radius_m, hl = 0.5 * shape.length_m;
-    cyl_c = o_S.x() * o_S.x() + o_S.y() * o_S.y() - r * r;
-    num_lo[2] = -hl - o_S.z(), num_hi[2] = hl - o_S.z();
-  } else if (is_box) {
-    for (int i = 0; i < 3; ++i) {
-      const double h = 0.5 * std::abs(shape.box_size_m[i]);
-      num_lo[i] = -h - o_S[i], num_hi[i] = h - o_S[i];
-    }
-  }
-  const __m128d vox = _mm_set1_pd(o_S.x()), voy = _mm_set1_pd(o_S.y()), vc = _mm_set1_pd(cyl_c);
-  const __m128d tiny = _mm_set1_pd(1e-300), sign = _mm_set1_pd(-0.0);
-  // Two pixels u, u + 1 of the row starting at ray index `base`.
-  auto pair = [&]<bool kBox>(std::bool_constant<kBox>, int u, std::size_t base, float* drow, std::int32_t* lrow) {
-    const __m128d x = _mm_loadu_pd(rx + base + u), y = _mm_loadu_pd(ry + base + u);
-    const __m128d d[3] = {_mm_add_pd(_mm_add_pd(ax, _mm_mul_pd(x, bxx)), _mm_mul_pd(y, byx)),
-                          _mm_add_pd(_mm_add_pd(ay, _mm_mul_pd(x, bxy)), _mm_mul_pd(y, byy)),
-                          _mm_add_pd(_mm_add_pd(az, _mm_mul_pd(x, bxz)), _mm_mul_pd(y, byz))};
-    __m128d t0 = _mm_set1_pd(-kInf), t1 = _mm_set1_pd(kInf), off = _mm_cmpunord_pd(x, x), hit;
-    __m128d miss = zero;  // certain misses (cylinder: negative discriminant)
-    // One slab: t0 = max(t0, lo), t1 = min(t1, hi) as std::max/std::min of intersect().
-    auto slab = [&](int i) {
-      const __m128d lo = _mm_div_pd(_mm_set1_pd(num_lo[i]), d[i]), hi = _mm_div_pd(_mm_set1_pd(num_hi[i]), d[i]);
-      off = _mm_or_pd(off, _mm_or_pd(_mm_cmpeq_pd(d[i], zero), _mm_cmpunord_pd(lo, hi)));
-      const __m128d swap = _mm_cmpgt_pd(lo, hi);
-      const __m128d lo2 = select(swap, hi, lo), hi2 = select(swap, lo, hi);
-      t0 = select(_mm_cmplt_pd(t0, lo2), lo2, t0);
-      t1 = select(_mm_cmplt_pd(hi2, t1), hi2, t1);
-    };
-    if constexpr (kBox) {
-      slab(0), slab(1), slab(2);
+  // Cylinders and boxes, several pixels at a time (cast_kernel.hpp), bit-identical to pixel().
+  const CastRectFn cast_rect =
+      shape.type == ShapeType::Cylinder || shape.type == ShapeType::Box ? castRectFor(simdLevel()) : nullptr;
+  CastConstants k{};
+  if (cast_rect) {
+    for (int i = 0; i < 3; ++i) k.a[i] = a[i], k.bx[i] = bx[i], k.by[i] = by[i], k.o[i] = o_S[i];
+    // The per-shape constants, by the same expressions as in intersect().
+    if (shape.type == ShapeType::Cylinder) {
+      const double rad = shape.radius_m, hl = 0.5 * shape.length_m;
+      k.cyl_c = o_S.x() * o_S.x() + o_S.y() * o_S.y() - rad * rad;
+      k.num_lo[2] = -hl - o_S.z(), k.num_hi[2] = hl - o_S.z();
     } else {
-      const __m128d A = _mm_add_pd(_mm_mul_pd(d[0], d[0]), _mm_mul_pd(d[1], d[1]));
-      const __m128d B = _mm_add_pd(_mm_mul_pd(vox, d[0]), _mm_mul_pd(voy, d[1]));
-      const __m128d disc = _mm_sub_pd(_mm_mul_pd(B, B), _mm_mul_pd(A, vc));
-      off = _mm_or_pd(off, _mm_or_pd(_mm_cmplt_pd(A, tiny), _mm_cmpeq_pd(d[2], zero)));
-      miss = _mm_cmplt_pd(disc, zero);
-      // Both rays miss the infinite cylinder (and neither is a special case): done, without
-      // the square root and divisions.
-      if (_mm_movemask_pd(miss) == 3 && _mm_movemask_pd(off) == 0) return;
-      const __m128d s = _mm_sqrt_pd(disc), nb = _mm_xor_pd(B, sign);
-      t0 = _mm_div_pd(_mm_sub_pd(nb, s), A);
-      t1 = _mm_div_pd(_mm_add_pd(nb, s), A);
-      slab(2);
-      // Lanes that hit with a NaN bound (overflow) go the one-pixel way too.
-      off = _mm_or_pd(off, _mm_andnot_pd(miss, _mm_cmpunord_pd(t0, t1)));
-    }
-    hit = _mm_andnot_pd(_mm_or_pd(miss, _mm_or_pd(_mm_cmpgt_pd(t0, t1), _mm_cmplt_pd(t1, zero))),
-                        _mm_castsi128_pd(_mm_set1_epi32(-1)));
-    const __m128d t = select(_mm_cmpge_pd(t0, vzn), t0, t1);
-    hit = _mm_andnot_pd(_mm_cmplt_pd(t, vzn), hit);
-    const int m_off = _mm_movemask_pd(off), m_hit = _mm_movemask_pd(hit) & ~m_off;
-    if (!(m_off | m_hit)) return;
-    alignas(16) float z[4];
-    _mm_store_ps(z, _mm_cvtpd_ps(t));
-    for (int k = 0; k < 2; ++k) {
-      if (m_off & (1 << k)) {
-        pixel(u + k, base, drow, lrow);
-      } else if ((m_hit & (1 << k)) && (drow[u + k] == 0.0f || z[k] < drow[u + k])) {
-        drow[u + k] = z[k];
-        if (lrow) lrow[u + k] = id;
+      k.box = true;
+      for (int i = 0; i < 3; ++i) {
+        const double h = 0.5 * std::abs(shape.box_size_m[i]);
+        k.num_lo[i] = -h - o_S[i], k.num_hi[i] = h - o_S[i];
       }
     }
-  };
-#endif
+    k.near_clip = zn;
+    k.id = id;
+  }
   // Pixels [ua, ub] × [va, ve).
   auto pixels = [&](int ua, int ub, int va, int vend) {
+    if (cast_rect) {
+      // The kernel's one-ray fallback: pixel() of row v.
+      struct Context {
+        decltype(pixel)& cast_pixel;
+        DepthRenderer& self;
+        int w;
+      } ctx{pixel, *this, w};
+      const CastImage image{rx, ry, depth_.data.data(), options_.labels ? labels_.data.data() : nullptr, w,
+                            [](void* c, int u, int v) {
+                              auto& x = *static_cast<Context*>(c);
+                              x.cast_pixel(u, static_cast<std::size_t>(v) * x.w, x.self.depth_.row(v),
+                                           x.self.options_.labels ? x.self.labels_.row(v) : nullptr);
+                            },
+                            &ctx};
+      return cast_rect(k, image, ua, ub, va, vend);
+    }
     for (int v = va; v < vend; ++v) {
       float* drow = depth_.row(v);
       std::int32_t* lrow = options_.labels ? labels_.row(v) : nullptr;
       const std::size_t base = static_cast<std::size_t>(v) * w;
-      int u = ua;
-#if SETIK_RENDER_SSE2
-      if (is_box)
-        for (; u + 1 <= ub; u += 2) pair(std::true_type{}, u, base, drow, lrow);
-      else if (paired)
-        for (; u + 1 <= ub; u += 2) pair(std::false_type{}, u, base, drow, lrow);
-#endif
-      for (; u <= ub; ++u) pixel(u, base, drow, lrow);
+      for (int u = ua; u <= ub; ++u) pixel(u, base, drow, lrow);
     }
   };
   if (p.n_balls == 0) return pixels(r.u0, r.u1, vb, ve);
