@@ -1,11 +1,13 @@
 // Depth-space minimum distance: against the brute-force point cloud (1e-6 m) on random frames,
-// and against analytic geometry within the pixel-quantization bound.
+// its window counts against a plain count of the window's pixels, the same result at every
+// vector instruction set, and against analytic geometry within the pixel-quantization bound.
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "setik/error.hpp"
 #include "setik/perception/depth_distance.hpp"
+#include "setik/simd.hpp"
 #include "support/perception_scene.hpp"
 
 using namespace setik;
@@ -68,6 +70,29 @@ Vector3d randomPoint(std::mt19937& rng, int kind) {
   }
 }
 
+// The window's counts, by a plain loop over the window's pixels: invalid (depth not in
+// (min_valid, max_valid], or no ray) and examined (valid, depth <= d_p + ρ, and with the literal
+// window also >= d_p − ρ).
+void expectWindowCounts(const CameraModel& cam, const DepthDistanceOptions& opt, const DepthImage& d,
+                        const Vector3d& P_C, const DepthDistanceEvaluator& eval, const PointDistance& got) {
+  int u0, u1, v0, v1;
+  if (!eval.window(P_C, u0, u1, v0, v1)) {
+    EXPECT_EQ(got.pixels_in_window, 0);
+    return;
+  }
+  int invalid = 0, examined = 0;
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      const double z = d.at(u, v);
+      const bool valid = z > opt.min_valid_depth_m && z <= opt.max_valid_depth_m && !std::isnan(cam.rayX(u, v));
+      invalid += !valid;
+      examined += valid && z <= P_C.z() + opt.rho_m && (opt.shadows_from_any_depth || z >= P_C.z() - opt.rho_m);
+    }
+  EXPECT_EQ(got.pixels_in_window, (u1 - u0 + 1) * (v1 - v0 + 1));
+  EXPECT_EQ(got.pixels_invalid, invalid);
+  EXPECT_EQ(got.pixels_examined, examined);
+}
+
 void compareWithBruteForce(const CameraModel& cam, DepthDistanceOptions opt, int frames, int points, unsigned seed) {
   DepthRenderer r(cam);
   DepthDistanceEvaluator eval(cam, opt);
@@ -85,6 +110,7 @@ void compareWithBruteForce(const CameraModel& cam, DepthDistanceOptions opt, int
       const PointDistance got = eval.evaluate(d, X_BC, X_BC * P_C);
       const test_support::BruteForceResult want = brute.query(P_C);
       ++total;
+      expectWindowCounts(cam, opt, d, P_C, eval, got);
       ASSERT_EQ(got.found, want.found) << "frame " << f << " point " << i << " P_C " << P_C.transpose()
                                        << " brute " << want.distance_m << " got " << got.distance_m;
       EXPECT_NEAR((got.p_C_point - P_C).norm(), 0, 1e-9);
@@ -100,6 +126,7 @@ void compareWithBruteForce(const CameraModel& cam, DepthDistanceOptions opt, int
       EXPECT_GT(got.pixels_examined, 0);
     }
   }
+
   std::printf("brute force: %d queries, %d found (%d shadow points), worst |diff| %.3g m\n", total, found, shadows, worst);
   EXPECT_GT(found, total / 10);  // the comparison is not vacuous
   EXPECT_GT(shadows, 0);
@@ -116,6 +143,47 @@ TEST(DepthDistance, AgreesWithBruteForceWithDistortionRangeAndSmallRho) {
   opt.min_valid_depth_m = 0.5;
   opt.max_valid_depth_m = 4.5;
   compareWithBruteForce(kinectDistorted(), opt, 10, 60, 2);
+}
+
+// Every instruction set gives the same result, field for field (the outlier test on, so that
+// pixels_rejected is compared too), on random noisy frames with and without distortion.
+TEST(DepthDistance, SameResultAtEveryInstructionSet) {
+  const SimdLevel before = simdLevel();
+  std::mt19937 rng(9);
+  int compared = 0, found = 0;
+  for (const CameraModel& cam : {kinect(), kinectDistorted()}) {
+    DepthRenderer r(cam);
+    DepthDistanceEvaluator eval(cam, {}, OutlierRejectionOptions{});
+    for (int f = 0; f < 3; ++f) {
+      const DepthImage d = randomFrame(cam, r, rng);
+      const Isometry3d X_BC = randomPose(rng);
+      for (int i = 0; i < 40; ++i) {
+        const Vector3d p_B = X_BC * randomPoint(rng, i);
+        setSimdLevel(SimdLevel::Sse2);
+        const PointDistance ref = eval.evaluate(d, X_BC, p_B);
+        for (SimdLevel level : {SimdLevel::Avx, SimdLevel::Avx512}) {
+          if (level > simdSupported()) continue;
+          setSimdLevel(level);
+          const PointDistance got = eval.evaluate(d, X_BC, p_B);
+          ++compared;
+          EXPECT_EQ(got.found, ref.found);
+          EXPECT_EQ(got.distance_m, ref.distance_m);
+          EXPECT_EQ(got.u, ref.u);
+          EXPECT_EQ(got.v, ref.v);
+          EXPECT_EQ(got.shadow, ref.shadow);
+          EXPECT_EQ(got.pixels_in_window, ref.pixels_in_window);
+          EXPECT_EQ(got.pixels_invalid, ref.pixels_invalid);
+          EXPECT_EQ(got.pixels_examined, ref.pixels_examined);
+          EXPECT_EQ(got.pixels_rejected, ref.pixels_rejected) << toString(level);
+        }
+        found += ref.found;
+      }
+    }
+  }
+  setSimdLevel(before);
+  if (simdSupported() == SimdLevel::Sse2) GTEST_SKIP() << "the CPU has no wider instruction set";
+  EXPECT_GT(found, 20);
+  EXPECT_GT(compared, 200);
 }
 
 TEST(DepthDistance, AgreesWithBruteForceLiteralDepthWindow) {

@@ -79,6 +79,14 @@ CameraModel::CameraModel(int width, int height, double fx, double fy, double cx,
       row_min_y_[v] = std::min(row_min_y_[v], y);
       row_max_y_[v] = std::max(row_max_y_[v], y);
     }
+  auto sorted = [](const std::vector<double>& lo, const std::vector<double>& hi) {
+    for (std::size_t i = 0; i < lo.size(); ++i)
+      if (!std::isfinite(lo[i]) || !std::isfinite(hi[i]) || (i > 0 && (lo[i] < lo[i - 1] || hi[i] < hi[i - 1])))
+        return false;
+    return true;
+  };
+  cols_sorted_ = sorted(col_min_x_, col_max_x_);
+  rows_sorted_ = sorted(row_min_y_, row_max_y_);
 }
 
 Eigen::Vector2d CameraModel::distortNormalized(const Eigen::Vector2d& xy) const {
@@ -163,22 +171,32 @@ Eigen::Vector3d CameraModel::backproject(double u, double v, double depth_m) con
   return {xy.x() * depth_m, xy.y() * depth_m, depth_m};
 }
 
+namespace {
+// The first and last index i with hi[i] >= a and lo[i] <= b (first = -1, last = -2: none).
+void overlapping(const std::vector<double>& lo, const std::vector<double>& hi, bool sorted, double a, double b,
+                 int& first, int& last) {
+  first = -1;
+  last = -2;
+  if (std::isnan(a) || std::isnan(b)) return;
+  if (sorted) {
+    // hi[i] >= a holds from some index on, lo[i] <= b up to some index (both nondecreasing).
+    const int i0 = static_cast<int>(std::lower_bound(hi.begin(), hi.end(), a) - hi.begin());
+    const int i1 = static_cast<int>(std::upper_bound(lo.begin(), lo.end(), b) - lo.begin()) - 1;
+    if (i0 <= i1) first = i0, last = i1;
+    return;
+  }
+  for (int i = 0; i < static_cast<int>(lo.size()); ++i)
+    if (hi[i] >= a && lo[i] <= b) {
+      if (first < 0) first = i;
+      last = i;
+    }
+}
+}  // namespace
+
 bool CameraModel::pixelBounds(double x0, double x1, double y0, double y1, int& u0, int& u1,
                               int& v0, int& v1) const {
-  u0 = -1;
-  u1 = -2;
-  for (int u = 0; u < width_; ++u)
-    if (col_max_x_[u] >= x0 && col_min_x_[u] <= x1) {
-      if (u0 < 0) u0 = u;
-      u1 = u;
-    }
-  v0 = -1;
-  v1 = -2;
-  for (int v = 0; v < height_; ++v)
-    if (row_max_y_[v] >= y0 && row_min_y_[v] <= y1) {
-      if (v0 < 0) v0 = v;
-      v1 = v;
-    }
+  overlapping(col_min_x_, col_max_x_, cols_sorted_, x0, x1, u0, u1);
+  overlapping(row_min_y_, row_max_y_, rows_sorted_, y0, y1, v0, v1);
   return u0 >= 0 && v0 >= 0;
 }
 

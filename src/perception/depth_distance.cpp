@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "distance_kernel.hpp"
 #include "setik/error.hpp"
+#include "setik/simd.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -13,6 +15,91 @@
 #endif
 
 namespace setik {
+
+namespace {
+using perception_detail::DepthBounds;
+using perception_detail::RowCounts;
+using perception_detail::ScanRow;
+
+#if SETIK_DEPTH_SSE2
+struct Sse2Ops {
+  using V = __m128;
+  using M = __m128;
+  static constexpr int N = 4;
+  static V set1(float x) { return _mm_set1_ps(x); }
+  static V load(const float* p) { return _mm_loadu_ps(p); }
+  static V loadPartial(const float* p, int n) {
+    alignas(16) float four[4] = {0, 0, 0, 0};
+    for (int j = 0; j < n; ++j) four[j] = p[j];
+    return _mm_load_ps(four);
+  }
+  static V add(V a, V b) { return _mm_add_ps(a, b); }
+  static V sub(V a, V b) { return _mm_sub_ps(a, b); }
+  static V mul(V a, V b) { return _mm_mul_ps(a, b); }
+  static V div(V a, V b) { return _mm_div_ps(a, b); }
+  static V max(V a, V b) { return _mm_max_ps(a, b); }
+  static M gt(V a, V b) { return _mm_cmpgt_ps(a, b); }
+  static M ge(V a, V b) { return _mm_cmpge_ps(a, b); }
+  static M le(V a, V b) { return _mm_cmple_ps(a, b); }
+  static M eq(V a, V b) { return _mm_cmpeq_ps(a, b); }
+  static M mand(M a, M b) { return _mm_and_ps(a, b); }
+  static unsigned bits(M m) { return static_cast<unsigned>(_mm_movemask_ps(m)); }
+  struct Counter {  // four 32-bit lane counts (a set lane is −1)
+    __m128i n = _mm_setzero_si128();
+    void add(M m) { n = _mm_sub_epi32(n, _mm_castps_si128(m)); }
+    int total() const {
+      alignas(16) int lanes[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(lanes), n);
+      return lanes[0] + lanes[1] + lanes[2] + lanes[3];
+    }
+  };
+};
+#else
+// Portable: one pixel at a time, the same operations.
+struct Sse2Ops {
+  using V = float;
+  using M = bool;
+  static constexpr int N = 1;
+  static V set1(float x) { return x; }
+  static V load(const float* p) { return *p; }
+  static V loadPartial(const float* p, int) { return *p; }
+  static V add(V a, V b) { return a + b; }
+  static V sub(V a, V b) { return a - b; }
+  static V mul(V a, V b) { return a * b; }
+  static V div(V a, V b) { return a / b; }
+  static V max(V a, V b) { return a > b ? a : b; }
+  static M gt(V a, V b) { return a > b; }
+  static M ge(V a, V b) { return a >= b; }
+  static M le(V a, V b) { return a <= b; }
+  static M eq(V a, V b) { return a == b; }
+  static M mand(M a, M b) { return a && b; }
+  static unsigned bits(M m) { return m; }
+  struct Counter {
+    int n = 0;
+    void add(M m) { n += m; }
+    int total() const { return n; }
+  };
+};
+#endif
+
+using CountFn = RowCounts (*)(const float*, const float*, const DepthBounds&, int, int);
+using ScanFn = void (*)(const ScanRow&, const DepthBounds&, int, int, float);
+
+// The widest loops of `level` this build has.
+void distanceKernels([[maybe_unused]] SimdLevel level, CountFn& count, ScanFn& scan) {
+#if defined(SETIK_X86_DISPATCH)
+  if (level == SimdLevel::Avx512) {
+    count = perception_detail::countRunAvx512, scan = perception_detail::scanRunAvx512;
+    return;
+  }
+  if (level == SimdLevel::Avx) {
+    count = perception_detail::countRunAvx, scan = perception_detail::scanRunAvx;
+    return;
+  }
+#endif
+  count = perception_detail::countRun<Sse2Ops>, scan = perception_detail::scanRun<Sse2Ops>;
+}
+}  // namespace
 
 void DepthDistanceOptions::validate() const {
   if (!std::isfinite(rho_m) || rho_m <= 0) throw Error("DepthDistanceOptions", "rho_m", "must be positive and finite");
@@ -177,36 +264,17 @@ PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Ei
   double best_t = 0;
   int invalid = 0, examined = 0, rejected = 0;
 
+  const DepthBounds bounds{lo_valid, hi_valid, d_hi, d_lo_raw};
+  CountFn count_run;
+  ScanFn scan_run;
+  distanceKernels(simdLevel(), count_run, scan_run);
   // Count-only pass over [ua, ub] of row v; returns the number of pixels in the depth window.
   auto count = [&](int v, int ua, int ub) {
-    const int examined_before = examined;
     const std::size_t base = static_cast<std::size_t>(v) * w;
-    const float* d = d0 + base;
-    const float* x = ray_xf_.data() + base;
-    int u = ua;
-#if SETIK_DEPTH_SSE2
-    const __m128 vlo = _mm_set1_ps(lo_valid), vhi = _mm_set1_ps(hi_valid), vdhi = _mm_set1_ps(d_hi),
-                 vdlo = _mm_set1_ps(d_lo_raw);
-    __m128i inv4 = _mm_setzero_si128(), ex4 = _mm_setzero_si128();
-    for (; u + 3 <= ub; u += 4) {
-      const __m128 di = _mm_loadu_ps(d + u), xi = _mm_loadu_ps(x + u);
-      const __m128 valid = _mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(di, vlo), _mm_cmple_ps(di, vhi)), _mm_cmpeq_ps(xi, xi));
-      const __m128 in = _mm_and_ps(valid, _mm_and_ps(_mm_cmple_ps(di, vdhi), _mm_cmpge_ps(di, vdlo)));
-      inv4 = _mm_sub_epi32(inv4, _mm_castps_si128(_mm_andnot_ps(valid, _mm_castsi128_ps(_mm_set1_epi32(-1)))));
-      ex4 = _mm_sub_epi32(ex4, _mm_castps_si128(in));
-    }
-    alignas(16) int lanes[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(lanes), inv4);
-    invalid += lanes[0] + lanes[1] + lanes[2] + lanes[3];
-    _mm_store_si128(reinterpret_cast<__m128i*>(lanes), ex4);
-    examined += lanes[0] + lanes[1] + lanes[2] + lanes[3];
-#endif
-    for (; u <= ub; ++u) {
-      const bool valid = d[u] > lo_valid && d[u] <= hi_valid && x[u] == x[u];
-      invalid += !valid;
-      examined += valid && d[u] <= d_hi && d[u] >= d_lo_raw;
-    }
-    return examined - examined_before;
+    const RowCounts c = count_run(d0 + base, ray_xf_.data() + base, bounds, ua, ub);
+    invalid += c.invalid;
+    examined += c.examined;
+    return c.examined;
   };
   // Slow path of a pixel the float pass could not exclude.
   auto consider = [&](int u, int v) {
@@ -221,49 +289,31 @@ PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Ei
     }
     best = d2, best_u = u, best_v = v, best_t = t;
   };
-  // Full pass over [ua, ub] of row v: squared distances in float (4 pixels at a time with
-  // SSE2), the few pixels within slack of the best go through consider().
+  // Full pass over [ua, ub] of row v: squared distances in float (distance_kernel.hpp), the few
+  // pixels within slack of the best go through consider().
+  struct ConsiderContext {
+    decltype(consider)& exact;
+    const double& best;
+    float slack;
+    int v;
+  } ctx{consider, best, slack, 0};
   auto scan = [&](int v, int ua, int ub) {
     if (count(v, ua, ub) == 0) return;  // no pixel in the depth window
     const std::size_t base = static_cast<std::size_t>(v) * w;
-    const float* d = d0 + base;
-    const float* x = ray_xf_.data() + base;
-    const float* y = ray_yf_.data() + base;
-    const float hi_in = std::min(hi_valid, d_hi);
-    float thr = static_cast<float>(best) + slack;
-    int u = ua;
-#if SETIK_DEPTH_SSE2
-    const __m128 vlo = _mm_set1_ps(lo_valid), vhi = _mm_set1_ps(hi_in), vdlo = _mm_set1_ps(d_lo_raw);
-    const __m128 vPx = _mm_set1_ps(Px), vPy = _mm_set1_ps(Py), vPz = _mm_set1_ps(Pz), one = _mm_set1_ps(1.0f);
-    __m128 vthr = _mm_set1_ps(thr);
-    for (; u + 3 <= ub; u += 4) {
-      const __m128 di = _mm_loadu_ps(d + u), xi = _mm_loadu_ps(x + u), yi = _mm_loadu_ps(y + u);
-      const __m128 n2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(xi, xi), _mm_mul_ps(yi, yi)), one);
-      const __m128 rp = _mm_add_ps(_mm_add_ps(_mm_mul_ps(xi, vPx), _mm_mul_ps(yi, vPy)), vPz);
-      const __m128 t = _mm_max_ps(di, _mm_div_ps(rp, n2));
-      const __m128 vx = _mm_sub_ps(_mm_mul_ps(xi, t), vPx), vy = _mm_sub_ps(_mm_mul_ps(yi, t), vPy),
-                   vz = _mm_sub_ps(t, vPz);
-      const __m128 e = _mm_add_ps(_mm_add_ps(_mm_mul_ps(vx, vx), _mm_mul_ps(vy, vy)), _mm_mul_ps(vz, vz));
-      const __m128 in = _mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(di, vlo), _mm_cmple_ps(di, vhi)), _mm_cmpge_ps(di, vdlo));
-      int bits = _mm_movemask_ps(_mm_and_ps(in, _mm_cmple_ps(e, vthr)));  // NaN rays: false
-      if (!bits) continue;
-      for (int k = 0; k < 4; ++k)
-        if (bits & (1 << k)) consider(u + k, v);
-      thr = static_cast<float>(best) + slack;
-      vthr = _mm_set1_ps(thr);
-    }
-#endif
-    for (; u <= ub; ++u) {
-      const float di = d[u], xi = x[u], yi = y[u];
-      if (!(di > lo_valid && di <= hi_in && di >= d_lo_raw)) continue;
-      const float t_line = (xi * Px + yi * Py + Pz) / (xi * xi + yi * yi + 1.0f);
-      const float t = di > t_line ? di : t_line;
-      const float vx = xi * t - Px, vy = yi * t - Py, vz = t - Pz;
-      if (vx * vx + vy * vy + vz * vz <= thr) {  // NaN rays: false
-        consider(u, v);
-        thr = static_cast<float>(best) + slack;
-      }
-    }
+    ctx.v = v;
+    const ScanRow row{d0 + base,
+                      ray_xf_.data() + base,
+                      ray_yf_.data() + base,
+                      Px,
+                      Py,
+                      Pz,
+                      [](void* c, int u) {
+                        auto& x = *static_cast<ConsiderContext*>(c);
+                        x.exact(u, x.v);
+                        return static_cast<float>(x.best) + x.slack;
+                      },
+                      &ctx};
+    scan_run(row, bounds, ua, ub, static_cast<float>(best) + slack);
   };
 
   // Rows from P's own row outwards, so that the best distance falls early; a row or column

@@ -77,6 +77,9 @@ class CameraModel {
   std::vector<double> ray_x_, ray_y_;
   // Envelopes of the rays: min/max x over each column, min/max y over each row.
   std::vector<double> col_min_x_, col_max_x_, row_min_y_, row_max_y_;
+  // Both envelopes finite and nondecreasing along the image axis (every camera without extreme
+  // distortion): pixelBounds() then searches them by bisection instead of scanning them.
+  bool cols_sorted_ = false, rows_sorted_ = false;
 };
 
 }  // namespace setik

@@ -1,0 +1,120 @@
+#pragma once
+// The two inner loops of the depth-space distance (depth_distance.cpp) over one run of a pixel
+// row, several pixels at a time:
+//  * count: the run's invalid pixels and its pixels in the depth window;
+//  * scan: the float pass, which hands every pixel whose squared distance may be within the
+//    threshold to the caller's exact (double) test.
+// Each pixel gets the operations of the one-pixel loops in depth_distance.cpp (same order, IEEE
+// float, no fused multiply-add), so the pixels counted and handed over are the same at every
+// width; a group of pixels is handed over in increasing u, as one pixel at a time would be.
+//
+// Written once over a vector type (Ops) and compiled for each instruction set: SSE2 in
+// depth_distance.cpp, AVX and AVX-512 in distance_kernel_avx*.cpp (each with its -m flag and
+// -ffp-contract=off). Internal linkage, so that each translation unit keeps its own copy.
+//
+// Ops provides: V (N floats), M (N lane flags); set1, load, loadPartial(p, n) (p[0..n) in the
+// first n lanes, n < N, reading nothing past them), add, sub, mul, div, max (max(a, b) =
+// a > b ? a : b); the ordered comparisons gt, ge, le, eq giving M; mand; bits(m) (lane j → bit j);
+// Counter: add(m) counts the set lanes of m, total() returns the count.
+#include <bit>
+#include <cstdint>
+
+namespace setik::perception_detail {
+
+// The depth tests of one point (float bounds rounded as depth_distance.cpp explains).
+struct DepthBounds {
+  float lo_valid, hi_valid;  // valid: lo_valid < d <= hi_valid (and a finite ray)
+  float d_hi, d_lo;          // depth window: d_lo <= d <= d_hi
+};
+
+struct RowCounts {
+  int invalid = 0, examined = 0;
+};
+
+// The scan of one row: d, x, y are the row's depths and float rays, P the point (camera
+// frame, float); consider(ctx, u) is the exact test of pixel u and returns the new threshold.
+struct ScanRow {
+  const float* d;
+  const float* x;
+  const float* y;
+  float Px, Py, Pz;
+  float (*consider)(void* ctx, int u);
+  void* ctx;
+};
+
+RowCounts countRunAvx(const float* d, const float* x, const DepthBounds& b, int ua, int ub);
+RowCounts countRunAvx512(const float* d, const float* x, const DepthBounds& b, int ua, int ub);
+void scanRunAvx(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr);
+void scanRunAvx512(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr);
+
+namespace {
+
+// The number of set bits, without a library call where the popcnt instruction is not enabled.
+inline int countBits(unsigned x) {
+#if defined(__POPCNT__)
+  return std::popcount(x);
+#else
+  x = x - ((x >> 1) & 0x55555555u);
+  x = (x & 0x33333333u) + ((x >> 2) & 0x33333333u);
+  return static_cast<int>((((x + (x >> 4)) & 0x0F0F0F0Fu) * 0x01010101u) >> 24);
+#endif
+}
+
+template <class Ops>
+RowCounts countRun(const float* d, const float* x, const DepthBounds& b, int ua, int ub) {
+  using V = typename Ops::V;
+  using M = typename Ops::M;
+  constexpr int N = Ops::N;
+  const V lo = Ops::set1(b.lo_valid), hi = Ops::set1(b.hi_valid), dhi = Ops::set1(b.d_hi), dlo = Ops::set1(b.d_lo);
+  typename Ops::Counter n_valid, n_in;
+  int valid_tail = 0, in_tail = 0;
+  for (int u = ua; u <= ub; u += N) {
+    const int n = ub - u + 1 < N ? ub - u + 1 : N;
+    const V di = n == N ? Ops::load(d + u) : Ops::loadPartial(d + u, n);
+    const V xi = n == N ? Ops::load(x + u) : Ops::loadPartial(x + u, n);
+    const M valid = Ops::mand(Ops::mand(Ops::gt(di, lo), Ops::le(di, hi)), Ops::eq(xi, xi));
+    const M in = Ops::mand(valid, Ops::mand(Ops::le(di, dhi), Ops::ge(di, dlo)));
+    if (n == N) {
+      n_valid.add(valid), n_in.add(in);
+    } else {  // the lanes past the run are not counted
+      const unsigned lanes = (1u << n) - 1;
+      valid_tail += countBits(Ops::bits(valid) & lanes), in_tail += countBits(Ops::bits(in) & lanes);
+    }
+  }
+  RowCounts c;
+  c.invalid = (ub - ua + 1) - (n_valid.total() + valid_tail);
+  c.examined = n_in.total() + in_tail;
+  return c;
+}
+
+template <class Ops>
+void scanRun(const ScanRow& r, const DepthBounds& b, int ua, int ub, float thr) {
+  using V = typename Ops::V;
+  using M = typename Ops::M;
+  constexpr int N = Ops::N;
+  const float hi_in = b.hi_valid < b.d_hi ? b.hi_valid : b.d_hi;
+  const V lo = Ops::set1(b.lo_valid), hi = Ops::set1(hi_in), dlo = Ops::set1(b.d_lo);
+  const V Px = Ops::set1(r.Px), Py = Ops::set1(r.Py), Pz = Ops::set1(r.Pz), one = Ops::set1(1.0f);
+  V vthr = Ops::set1(thr);
+  for (int u = ua; u <= ub; u += N) {
+    const int n = ub - u + 1 < N ? ub - u + 1 : N;
+    const unsigned lanes = (1u << n) - 1;
+    const V di = n == N ? Ops::load(r.d + u) : Ops::loadPartial(r.d + u, n);
+    const V xi = n == N ? Ops::load(r.x + u) : Ops::loadPartial(r.x + u, n);
+    const V yi = n == N ? Ops::load(r.y + u) : Ops::loadPartial(r.y + u, n);
+    // t_line = rᵀP / ‖r‖², t = max(d, t_line), e = ‖t·r − P‖² (r = (x, y, 1)).
+    const V n2 = Ops::add(Ops::add(Ops::mul(xi, xi), Ops::mul(yi, yi)), one);
+    const V rp = Ops::add(Ops::add(Ops::mul(xi, Px), Ops::mul(yi, Py)), Pz);
+    const V t = Ops::max(di, Ops::div(rp, n2));
+    const V vx = Ops::sub(Ops::mul(xi, t), Px), vy = Ops::sub(Ops::mul(yi, t), Py), vz = Ops::sub(t, Pz);
+    const V e = Ops::add(Ops::add(Ops::mul(vx, vx), Ops::mul(vy, vy)), Ops::mul(vz, vz));
+    const M in = Ops::mand(Ops::mand(Ops::gt(di, lo), Ops::le(di, hi)), Ops::ge(di, dlo));
+    unsigned bits = Ops::bits(Ops::mand(in, Ops::le(e, vthr))) & lanes;  // NaN rays: false
+    if (!bits) continue;
+    for (; bits; bits &= bits - 1) thr = r.consider(r.ctx, u + std::countr_zero(bits));
+    vthr = Ops::set1(thr);
+  }
+}
+
+}  // namespace
+}  // namespace setik::perception_detail

@@ -1,0 +1,49 @@
+// The distance loops of distance_kernel.hpp, eight pixels at a time (AVX; this file is compiled
+// with -mavx and -ffp-contract=off, and is only called when the CPU supports AVX).
+#include "distance_kernel.hpp"
+
+#if defined(__AVX__)
+#include <immintrin.h>
+
+#include <bit>
+
+namespace setik::perception_detail {
+namespace {
+struct AvxOps {
+  using V = __m256;
+  using M = __m256;
+  static constexpr int N = 8;
+  static V set1(float x) { return _mm256_set1_ps(x); }
+  static V load(const float* p) { return _mm256_loadu_ps(p); }
+  static V loadPartial(const float* p, int n) {
+    const auto lane = [n](int j) { return j < n ? -1 : 0; };
+    return _mm256_maskload_ps(p, _mm256_setr_epi32(lane(0), lane(1), lane(2), lane(3), lane(4), lane(5), lane(6), lane(7)));
+  }
+  static V add(V a, V b) { return _mm256_add_ps(a, b); }
+  static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
+  static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
+  static V div(V a, V b) { return _mm256_div_ps(a, b); }
+  static V max(V a, V b) { return _mm256_max_ps(a, b); }
+  static M gt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OS); }
+  static M ge(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GE_OS); }
+  static M le(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LE_OS); }
+  static M eq(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
+  static M mand(M a, M b) { return _mm256_and_ps(a, b); }
+  static unsigned bits(M m) { return static_cast<unsigned>(_mm256_movemask_ps(m)); }
+  struct Counter {
+    int n = 0;
+    void add(M m) { n += std::popcount(bits(m)); }
+    int total() const { return n; }
+  };
+};
+}  // namespace
+
+RowCounts countRunAvx(const float* d, const float* x, const DepthBounds& b, int ua, int ub) {
+  return countRun<AvxOps>(d, x, b, ua, ub);
+}
+void scanRunAvx(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr) {
+  scanRun<AvxOps>(row, b, ua, ub, thr);
+}
+
+}  // namespace setik::perception_detail
+#endif
