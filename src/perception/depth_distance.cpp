@@ -146,6 +146,17 @@ DepthDistanceEvaluator::DepthDistanceEvaluator(const CameraModel& camera, DepthD
     if (!std::isnan(ray_xf_[i]))
       max_ray_ = std::max({max_ray_, std::abs(camera_.raysX()[i]), std::abs(camera_.raysY()[i])});
   }
+  // Per row, the longest run of finite rays when it holds all of them (else an empty run).
+  finite_rays_.assign(h, {0, -1});
+  for (int v = 0; v < h; ++v) {
+    const double* x = camera_.raysX() + static_cast<std::size_t>(v) * w;
+    int a = 0, b = w - 1;
+    while (a < w && std::isnan(x[a])) ++a;
+    while (b >= a && std::isnan(x[b])) --b;
+    bool inside_finite = true;
+    for (int u = a; u <= b; ++u) inside_finite = inside_finite && !std::isnan(x[u]);
+    if (inside_finite) finite_rays_[v] = {a, b};
+  }
   row_planes_.resize(h);
   col_planes_.resize(w);
   for (int v = 0; v < h; ++v) row_planes_[v] = fitRays(camera_, 0, v, 1, 0, w);
@@ -271,7 +282,8 @@ PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Ei
   // Count-only pass over [ua, ub] of row v; returns the number of pixels in the depth window.
   auto count = [&](int v, int ua, int ub) {
     const std::size_t base = static_cast<std::size_t>(v) * w;
-    const RowCounts c = count_run(d0 + base, ray_xf_.data() + base, bounds, ua, ub);
+    const bool all_rays = ua >= finite_rays_[v].first && ub <= finite_rays_[v].second;
+    const RowCounts c = count_run(d0 + base, all_rays ? nullptr : ray_xf_.data() + base, bounds, ua, ub);
     invalid += c.invalid;
     examined += c.examined;
     return c.examined;

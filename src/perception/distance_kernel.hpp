@@ -1,7 +1,8 @@
 #pragma once
 // The two inner loops of the depth-space distance (depth_distance.cpp) over one run of a pixel
 // row, several pixels at a time:
-//  * count: the run's invalid pixels and its pixels in the depth window;
+//  * count: the run's invalid pixels and its pixels in the depth window (the rays are read only
+//    where some of them may be undefined);
 //  * scan: the float pass, which hands every pixel whose squared distance may be within the
 //    threshold to the caller's exact (double) test.
 // Each pixel gets the operations of the one-pixel loops in depth_distance.cpp (same order, IEEE
@@ -60,8 +61,9 @@ inline int countBits(unsigned x) {
 #endif
 }
 
-template <class Ops>
-RowCounts countRun(const float* d, const float* x, const DepthBounds& b, int ua, int ub) {
+// x = nullptr: every ray of the run is finite (x is not read).
+template <class Ops, bool kRays>
+RowCounts countRunWith(const float* d, const float* x, const DepthBounds& b, int ua, int ub) {
   using V = typename Ops::V;
   using M = typename Ops::M;
   constexpr int N = Ops::N;
@@ -71,8 +73,11 @@ RowCounts countRun(const float* d, const float* x, const DepthBounds& b, int ua,
   for (int u = ua; u <= ub; u += N) {
     const int n = ub - u + 1 < N ? ub - u + 1 : N;
     const V di = n == N ? Ops::load(d + u) : Ops::loadPartial(d + u, n);
-    const V xi = n == N ? Ops::load(x + u) : Ops::loadPartial(x + u, n);
-    const M valid = Ops::mand(Ops::mand(Ops::gt(di, lo), Ops::le(di, hi)), Ops::eq(xi, xi));
+    M valid = Ops::mand(Ops::gt(di, lo), Ops::le(di, hi));
+    if constexpr (kRays) {
+      const V xi = n == N ? Ops::load(x + u) : Ops::loadPartial(x + u, n);
+      valid = Ops::mand(valid, Ops::eq(xi, xi));
+    }
     const M in = Ops::mand(valid, Ops::mand(Ops::le(di, dhi), Ops::ge(di, dlo)));
     if (n == N) {
       n_valid.add(valid), n_in.add(in);
@@ -85,6 +90,11 @@ RowCounts countRun(const float* d, const float* x, const DepthBounds& b, int ua,
   c.invalid = (ub - ua + 1) - (n_valid.total() + valid_tail);
   c.examined = n_in.total() + in_tail;
   return c;
+}
+
+template <class Ops>
+RowCounts countRun(const float* d, const float* x, const DepthBounds& b, int ua, int ub) {
+  return x ? countRunWith<Ops, true>(d, x, b, ua, ub) : countRunWith<Ops, false>(d, x, b, ua, ub);
 }
 
 template <class Ops>

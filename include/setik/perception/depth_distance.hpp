@@ -42,6 +42,7 @@
 #include <Eigen/Geometry>
 #include <limits>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "setik/control_point.hpp"
@@ -126,6 +127,9 @@ class DepthDistanceEvaluator {
   OutlierRejection outliers_;
   std::vector<float> ray_xf_, ray_yf_;  // the camera's rays in float, for the pruning pass
   double max_ray_ = 1.0;                 // max(1, |x|, |y|) over the rays (float error bound)
+  // Per row, [first, second] holds only finite rays and every finite ray of the row (no ray
+  // needs reading to tell a pixel's validity there); empty when the row's finite rays are split.
+  std::vector<std::pair<int, int>> finite_rays_;
   std::vector<RayPlane> row_planes_, col_planes_;
 };
 
