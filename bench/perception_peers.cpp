@@ -11,6 +11,9 @@
 //   BM_PclPipeline   + the filtered frame back-projected into a PCL cloud, a new search
 //                    structure built on it (organized / kd-tree / octree) and one query per
 //                    control point: the nearest cloud point within ρ (bench/pcl_peers.hpp).
+// The distance stage alone, from the same self-filtered frame (filtered once, outside the
+// timed loop): BM_OursDistanceStage (our distances) and BM_PclDistanceStage (cloud, new
+// structure and queries).
 // Arguments: points = number of control points (3: the paper's elbow, wrist and hand; 8, 16:
 // spread along the arm), rho_cm = ρ [cm]. Counters: d<i>_m = distance of point i (−1: nothing
 // within ρ; the first three points), found = points with an obstacle within ρ, dmin_m = the
@@ -117,6 +120,41 @@ BENCHMARK(BM_OursPerFrame)
     ->ArgsProduct({{0, 1}, {3, 8, 16}, {30, 50, 80}})
     ->Unit(benchmark::kMicrosecond);
 
+// The self-filtered frame of `f` (filtered once).
+DepthImage filteredFrame(const Frame& f, double rho_m) {
+  SelfFilter filter(f.model, *f.camera, f.X_BC, options(rho_m).filter);
+  DepthImage filtered(f.camera->width(), f.camera->height());
+  filter.filter(f.q, *f.depth, filtered);
+  return filtered;
+}
+
+// Distances only, from the self-filtered frame: frame, points, rho_cm.
+void BM_OursDistanceStage(benchmark::State& state) {
+  const Frame f = frame(state.range(0));
+  const int points = static_cast<int>(state.range(1));
+  const double rho_m = state.range(2) / 100.0;
+  const std::vector<ControlPoint> cps = benchControlPoints(f.model, points);
+  const DepthImage filtered = filteredFrame(f, rho_m);
+  const ObstaclePerceptionOptions o = options(rho_m);
+  const DepthDistanceEvaluator eval(*f.camera, o.distance, o.outliers);
+  Kinematics kin(f.model);
+  kin.update(f.q);
+  std::vector<PointDistance> out(cps.size());
+  for (auto _ : state) {
+    eval.evaluate(filtered, f.X_BC, kin, cps, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  distanceCounters(state, out);
+}
+void stageArgs(benchmark::internal::Benchmark* b) {
+  for (int frame : {0, 1}) {
+    for (int points : {3, 8, 16}) b->Args({frame, points, 50});
+    for (int rho : {30, 80}) b->Args({frame, 3, rho});
+    b->Args({frame, 16, 80});
+  }
+}
+BENCHMARK(BM_OursDistanceStage)->ArgNames({"frame", "points", "rho_cm"})->Apply(stageArgs)->Unit(benchmark::kMicrosecond);
+
 // Occluders nearer than d_p − ρ ignored (the literal region of surveillance).
 void BM_OursRestrictedPerFrame(benchmark::State& state) {
   runOurs(state, state.range(0), static_cast<int>(state.range(1)), state.range(2) / 100.0, false, 1);
@@ -188,6 +226,43 @@ void pclArgs(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_PclPipeline)
     ->ArgNames({"frame", "search", "query", "points", "rho_cm"})
     ->Apply(pclArgs)
+    ->Unit(benchmark::kMicrosecond);
+
+// Cloud + new structure + queries from the self-filtered frame: frame, search, points, rho_cm
+// (each structure with the query of the scaling rows above).
+void BM_PclDistanceStage(benchmark::State& state) {
+  const Frame f = frame(state.range(0));
+  const auto search = static_cast<PclSearch>(state.range(1));
+  const auto query = search == PclSearch::Organized ? PclQuery::Radius : PclQuery::Nearest;
+  const int points = static_cast<int>(state.range(2));
+  const double rho_m = state.range(3) / 100.0;
+  const std::vector<ControlPoint> cps = benchControlPoints(f.model, points);
+  const DepthImage filtered = filteredFrame(f, rho_m);
+  Kinematics kin(f.model);
+  kin.update(f.q);
+  PclNearestPoint pcl(*f.camera, search, query, rho_m);
+  const Eigen::Isometry3d X_CB = f.X_BC.inverse();
+  std::vector<PclNearest> out(cps.size());
+  for (auto _ : state) {
+    pcl.setFrame(filtered);
+    for (std::size_t i = 0; i < cps.size(); ++i)
+      out[i] = pcl.query(X_CB * (kin.X_B_link(cps[i].link_index) * cps[i].p_link));
+    benchmark::DoNotOptimize(out.data());
+  }
+  distanceCounters(state, out);
+  state.SetLabel(std::string(toString(search)) + "/" + toString(query));
+}
+void pclStageArgs(benchmark::internal::Benchmark* b) {
+  for (int frame : {0, 1})
+    for (int s = frame == 0 ? 1 : 0; s < 3; ++s) {
+      for (int points : {3, 8, 16}) b->Args({frame, s, points, 50});
+      for (int rho : {30, 80}) b->Args({frame, s, 3, rho});
+      b->Args({frame, s, 16, 80});
+    }
+}
+BENCHMARK(BM_PclDistanceStage)
+    ->ArgNames({"frame", "search", "points", "rho_cm"})
+    ->Apply(pclStageArgs)
     ->Unit(benchmark::kMicrosecond);
 #endif
 

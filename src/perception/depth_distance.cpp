@@ -83,7 +83,7 @@ struct Sse2Ops {
 #endif
 
 using CountFn = RowCounts (*)(const float*, const float*, const DepthBounds&, int, int);
-using ScanFn = void (*)(const ScanRow&, const DepthBounds&, int, int, float);
+using ScanFn = RowCounts (*)(const ScanRow&, const DepthBounds&, int, int, float);
 
 // The widest loops of `level` this build has.
 void distanceKernels([[maybe_unused]] SimdLevel level, CountFn& count, ScanFn& scan) {
@@ -301,8 +301,8 @@ PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Ei
     }
     best = d2, best_u = u, best_v = v, best_t = t;
   };
-  // Full pass over [ua, ub] of row v: squared distances in float (distance_kernel.hpp), the few
-  // pixels within slack of the best go through consider().
+  // Full pass over [ua, ub] of row v, counted as well: squared distances in float
+  // (distance_kernel.hpp), the few pixels within slack of the best go through consider().
   struct ConsiderContext {
     decltype(consider)& exact;
     const double& best;
@@ -310,7 +310,6 @@ PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Ei
     int v;
   } ctx{consider, best, slack, 0};
   auto scan = [&](int v, int ua, int ub) {
-    if (count(v, ua, ub) == 0) return;  // no pixel in the depth window
     const std::size_t base = static_cast<std::size_t>(v) * w;
     ctx.v = v;
     const ScanRow row{d0 + base,
@@ -325,7 +324,9 @@ PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Ei
                         return static_cast<float>(x.best) + x.slack;
                       },
                       &ctx};
-    scan_run(row, bounds, ua, ub, static_cast<float>(best) + slack);
+    const RowCounts c = scan_run(row, bounds, ua, ub, static_cast<float>(best) + slack);
+    invalid += c.invalid;
+    examined += c.examined;
   };
 
   // Rows from P's own row outwards, so that the best distance falls early; a row or column

@@ -3,8 +3,8 @@
 // row, several pixels at a time:
 //  * count: the run's invalid pixels and its pixels in the depth window (the rays are read only
 //    where some of them may be undefined);
-//  * scan: the float pass, which hands every pixel whose squared distance may be within the
-//    threshold to the caller's exact (double) test.
+//  * scan: the same counts, and the float pass, which hands every pixel of the depth window
+//    whose squared distance may be within the threshold to the caller's exact (double) test.
 // Each pixel gets the operations of the one-pixel loops in depth_distance.cpp (same order, IEEE
 // float, no fused multiply-add), so the pixels counted and handed over are the same at every
 // width; a group of pixels is handed over in increasing u, as one pixel at a time would be.
@@ -45,8 +45,8 @@ struct ScanRow {
 
 RowCounts countRunAvx(const float* d, const float* x, const DepthBounds& b, int ua, int ub);
 RowCounts countRunAvx512(const float* d, const float* x, const DepthBounds& b, int ua, int ub);
-void scanRunAvx(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr);
-void scanRunAvx512(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr);
+RowCounts scanRunAvx(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr);
+RowCounts scanRunAvx512(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr);
 
 namespace {
 
@@ -97,20 +97,31 @@ RowCounts countRun(const float* d, const float* x, const DepthBounds& b, int ua,
   return x ? countRunWith<Ops, true>(d, x, b, ua, ub) : countRunWith<Ops, false>(d, x, b, ua, ub);
 }
 
+// The scan also counts the run, as countRun() does; a group without a pixel in the depth
+// window is only counted.
 template <class Ops>
-void scanRun(const ScanRow& r, const DepthBounds& b, int ua, int ub, float thr) {
+RowCounts scanRun(const ScanRow& r, const DepthBounds& b, int ua, int ub, float thr) {
   using V = typename Ops::V;
   using M = typename Ops::M;
   constexpr int N = Ops::N;
-  const float hi_in = b.hi_valid < b.d_hi ? b.hi_valid : b.d_hi;
-  const V lo = Ops::set1(b.lo_valid), hi = Ops::set1(hi_in), dlo = Ops::set1(b.d_lo);
+  const V lo = Ops::set1(b.lo_valid), hi = Ops::set1(b.hi_valid), dhi = Ops::set1(b.d_hi), dlo = Ops::set1(b.d_lo);
   const V Px = Ops::set1(r.Px), Py = Ops::set1(r.Py), Pz = Ops::set1(r.Pz), one = Ops::set1(1.0f);
   V vthr = Ops::set1(thr);
+  typename Ops::Counter n_valid, n_in;
+  int valid_tail = 0, in_tail = 0;
   for (int u = ua; u <= ub; u += N) {
     const int n = ub - u + 1 < N ? ub - u + 1 : N;
     const unsigned lanes = (1u << n) - 1;
     const V di = n == N ? Ops::load(r.d + u) : Ops::loadPartial(r.d + u, n);
     const V xi = n == N ? Ops::load(r.x + u) : Ops::loadPartial(r.x + u, n);
+    const M valid = Ops::mand(Ops::mand(Ops::gt(di, lo), Ops::le(di, hi)), Ops::eq(xi, xi));
+    const M in = Ops::mand(valid, Ops::mand(Ops::le(di, dhi), Ops::ge(di, dlo)));
+    if (n == N) {
+      n_valid.add(valid), n_in.add(in);
+    } else {
+      valid_tail += countBits(Ops::bits(valid) & lanes), in_tail += countBits(Ops::bits(in) & lanes);
+    }
+    if (!(Ops::bits(in) & lanes)) continue;
     const V yi = n == N ? Ops::load(r.y + u) : Ops::loadPartial(r.y + u, n);
     // t_line = rᵀP / ‖r‖², t = max(d, t_line), e = ‖t·r − P‖² (r = (x, y, 1)).
     const V n2 = Ops::add(Ops::add(Ops::mul(xi, xi), Ops::mul(yi, yi)), one);
@@ -118,12 +129,15 @@ void scanRun(const ScanRow& r, const DepthBounds& b, int ua, int ub, float thr) 
     const V t = Ops::max(di, Ops::div(rp, n2));
     const V vx = Ops::sub(Ops::mul(xi, t), Px), vy = Ops::sub(Ops::mul(yi, t), Py), vz = Ops::sub(t, Pz);
     const V e = Ops::add(Ops::add(Ops::mul(vx, vx), Ops::mul(vy, vy)), Ops::mul(vz, vz));
-    const M in = Ops::mand(Ops::mand(Ops::gt(di, lo), Ops::le(di, hi)), Ops::ge(di, dlo));
-    unsigned bits = Ops::bits(Ops::mand(in, Ops::le(e, vthr))) & lanes;  // NaN rays: false
+    unsigned bits = Ops::bits(Ops::mand(in, Ops::le(e, vthr))) & lanes;
     if (!bits) continue;
     for (; bits; bits &= bits - 1) thr = r.consider(r.ctx, u + std::countr_zero(bits));
     vthr = Ops::set1(thr);
   }
+  RowCounts c;
+  c.invalid = (ub - ua + 1) - (n_valid.total() + valid_tail);
+  c.examined = n_in.total() + in_tail;
+  return c;
 }
 
 }  // namespace

@@ -41,8 +41,8 @@ struct AvxOps {
 RowCounts countRunAvx(const float* d, const float* x, const DepthBounds& b, int ua, int ub) {
   return countRun<AvxOps>(d, x, b, ua, ub);
 }
-void scanRunAvx(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr) {
-  scanRun<AvxOps>(row, b, ua, ub, thr);
+RowCounts scanRunAvx(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr) {
+  return scanRun<AvxOps>(row, b, ua, ub, thr);
 }
 
 }  // namespace setik::perception_detail

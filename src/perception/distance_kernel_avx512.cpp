@@ -38,8 +38,8 @@ struct Avx512Ops {
 RowCounts countRunAvx512(const float* d, const float* x, const DepthBounds& b, int ua, int ub) {
   return countRun<Avx512Ops>(d, x, b, ua, ub);
 }
-void scanRunAvx512(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr) {
-  scanRun<Avx512Ops>(row, b, ua, ub, thr);
+RowCounts scanRunAvx512(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr) {
+  return scanRun<Avx512Ops>(row, b, ua, ub, thr);
 }
 
 }  // namespace setik::perception_detail
