@@ -63,9 +63,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILE
   target_compile_definitions(setik PRIVATE SETIK_X86_DISPATCH)
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/render/cast_kernel_avx.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx;-ffp-contract=off")
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/perception/distance_kernel_avx.cpp
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/perception/kernels_avx.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx;-mpopcnt;-ffp-contract=off")  # every AVX CPU has popcnt
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/perception/distance_kernel_avx512.cpp
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/perception/kernels_avx512.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx512f;-mpopcnt;-ffp-contract=off;-Wno-maybe-uninitialized")
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/render/cast_kernel_avx512.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off;-Wno-maybe-uninitialized")  # GCC 12 warns inside its own intrinsics

@@ -11,6 +11,7 @@
 #include "setik/error.hpp"
 #include "setik/perception/depth_distance.hpp"
 #include "setik/perception/self_filter.hpp"
+#include "setik/simd.hpp"
 #include "support/perception_scene.hpp"
 
 using namespace setik;
@@ -316,12 +317,14 @@ TEST(SelfFilter, BadInputs) {
 
 namespace {
 
-// The filter's fast paths (cylinders and boxes cast two pixels at a time, the filter rule four
-// pixels at a time, only the robot's rectangle visited) against the straightforward
+// The filter's fast paths (cylinders and boxes cast several pixels at a time, the filter rule
+// several pixels at a time, only the robot's rectangle visited), at every vector instruction
+// set the CPU supports (setik/simd.hpp), against the straightforward
 // computation over the whole image: every pixel's ray against every inflated collision shape
 // with DepthRenderer::intersect, then the rule of self_filter.hpp per pixel. Random arm
 // poses, random camera poses around the arm, the Kinect's lens distortion, measured depths
-// drawn around the virtual ones (in front, within and beyond the tolerance, invalid).
+// drawn around the virtual ones (in front, within and beyond the tolerance, invalid: 0, NaN,
+// +inf, negative).
 // Exact equality of the virtual depth, the output depth and the mask.
 TEST(SelfFilter, FastPathsEqualFullImageComputation) {
   const RobotModelPtr model = jaco();
@@ -363,7 +366,7 @@ TEST(SelfFilter, FastPathsEqualFullImageComputation) {
     }
     // Measured frame: around the virtual depth where there is one, else a far background.
     DepthImage in(cam.width(), cam.height(), 0.0f);
-    std::uniform_int_distribution<int> kind(0, 5);
+    std::uniform_int_distribution<int> kind(0, 7);
     for (int v = 0; v < cam.height(); ++v)
       for (int u = 0; u < cam.width(); ++u) {
         const float dv = virt.at(u, v);
@@ -372,34 +375,41 @@ TEST(SelfFilter, FastPathsEqualFullImageComputation) {
           case 0: in.at(u, v) = 0.0f; break;
           case 1: in.at(u, v) = std::numeric_limits<float>::quiet_NaN(); break;
           case 2: in.at(u, v) = base - static_cast<float>(o.tolerance_m); break;  // the rule's boundary
+          case 3: in.at(u, v) = std::numeric_limits<float>::infinity(); break;
+          case 4: in.at(u, v) = -base; break;
           default: in.at(u, v) = base + static_cast<float>(0.1 * U(rng)); break;
         }
       }
-    SelfFilter f(model, cam, X_BC, o);
-    DepthImage out;
-    MaskImage mask;
-    f.filter(kin, in, out, &mask);
-    long diff_virt = 0, diff_out = 0, diff_mask = 0;
-    int removed = 0;
-    const float tol = static_cast<float>(o.tolerance_m);
-    for (int v = 0; v < cam.height(); ++v)
-      for (int u = 0; u < cam.width(); ++u) {
-        const float dv = virt.at(u, v), m = in.at(u, v);
-        const bool valid = m > 0.0f && std::isfinite(m);
-        const bool robot = dv > 0.0f && !(valid && m <= dv - tol);
-        const bool removes = robot && valid;
-        const float want = removes ? 0.0f : m;
-        removed += removes;
-        robot_px += robot;
-        diff_virt += f.virtualDepth().at(u, v) != dv;
-        diff_out += std::memcmp(&out.at(u, v), &want, sizeof(float)) != 0;
-        diff_mask += mask.at(u, v) != (robot ? 255 : 0);
-      }
-    EXPECT_EQ(diff_virt, 0) << "pose " << k;
-    EXPECT_EQ(diff_out, 0) << "pose " << k;
-    EXPECT_EQ(diff_mask, 0) << "pose " << k;
-    EXPECT_EQ(f.removedCount(), removed) << "pose " << k;
+    for (SimdLevel level : {SimdLevel::Sse2, SimdLevel::Avx, SimdLevel::Avx512}) {
+      if (level > simdSupported()) continue;
+      setSimdLevel(level);
+      SelfFilter f(model, cam, X_BC, o);
+      DepthImage out;
+      MaskImage mask;
+      f.filter(kin, in, out, &mask);
+      long diff_virt = 0, diff_out = 0, diff_mask = 0;
+      int removed = 0;
+      const float tol = static_cast<float>(o.tolerance_m);
+      for (int v = 0; v < cam.height(); ++v)
+        for (int u = 0; u < cam.width(); ++u) {
+          const float dv = virt.at(u, v), m = in.at(u, v);
+          const bool valid = m > 0.0f && std::isfinite(m);
+          const bool robot = dv > 0.0f && !(valid && m <= dv - tol);
+          const bool removes = robot && valid;
+          const float want = removes ? 0.0f : m;
+          removed += removes;
+          robot_px += robot;
+          diff_virt += f.virtualDepth().at(u, v) != dv;
+          diff_out += std::memcmp(&out.at(u, v), &want, sizeof(float)) != 0;
+          diff_mask += mask.at(u, v) != (robot ? 255 : 0);
+        }
+      EXPECT_EQ(diff_virt, 0) << "pose " << k << " " << toString(level);
+      EXPECT_EQ(diff_out, 0) << "pose " << k << " " << toString(level);
+      EXPECT_EQ(diff_mask, 0) << "pose " << k << " " << toString(level);
+      EXPECT_EQ(f.removedCount(), removed) << "pose " << k << " " << toString(level);
+    }
   }
+  setSimdLevel(simdSupported());
   EXPECT_GT(robot_px, 20000);  // the arm is in view
 }
 

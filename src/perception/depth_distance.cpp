@@ -4,15 +4,9 @@
 #include <cmath>
 
 #include "distance_kernel.hpp"
+#include "float_ops_sse2.hpp"
 #include "setik/error.hpp"
 #include "setik/simd.hpp"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#define SETIK_DEPTH_SSE2 1
-#else
-#define SETIK_DEPTH_SSE2 0
-#endif
 
 namespace setik {
 
@@ -20,67 +14,6 @@ namespace {
 using perception_detail::DepthBounds;
 using perception_detail::RowCounts;
 using perception_detail::ScanRow;
-
-#if SETIK_DEPTH_SSE2
-struct Sse2Ops {
-  using V = __m128;
-  using M = __m128;
-  static constexpr int N = 4;
-  static V set1(float x) { return _mm_set1_ps(x); }
-  static V load(const float* p) { return _mm_loadu_ps(p); }
-  static V loadPartial(const float* p, int n) {
-    alignas(16) float four[4] = {0, 0, 0, 0};
-    for (int j = 0; j < n; ++j) four[j] = p[j];
-    return _mm_load_ps(four);
-  }
-  static V add(V a, V b) { return _mm_add_ps(a, b); }
-  static V sub(V a, V b) { return _mm_sub_ps(a, b); }
-  static V mul(V a, V b) { return _mm_mul_ps(a, b); }
-  static V div(V a, V b) { return _mm_div_ps(a, b); }
-  static V max(V a, V b) { return _mm_max_ps(a, b); }
-  static M gt(V a, V b) { return _mm_cmpgt_ps(a, b); }
-  static M ge(V a, V b) { return _mm_cmpge_ps(a, b); }
-  static M le(V a, V b) { return _mm_cmple_ps(a, b); }
-  static M eq(V a, V b) { return _mm_cmpeq_ps(a, b); }
-  static M mand(M a, M b) { return _mm_and_ps(a, b); }
-  static unsigned bits(M m) { return static_cast<unsigned>(_mm_movemask_ps(m)); }
-  struct Counter {  // four 32-bit lane counts (a set lane is −1)
-    __m128i n = _mm_setzero_si128();
-    void add(M m) { n = _mm_sub_epi32(n, _mm_castps_si128(m)); }
-    int total() const {
-      alignas(16) int lanes[4];
-      _mm_store_si128(reinterpret_cast<__m128i*>(lanes), n);
-      return lanes[0] + lanes[1] + lanes[2] + lanes[3];
-    }
-  };
-};
-#else
-// Portable: one pixel at a time, the same operations.
-struct Sse2Ops {
-  using V = float;
-  using M = bool;
-  static constexpr int N = 1;
-  static V set1(float x) { return x; }
-  static V load(const float* p) { return *p; }
-  static V loadPartial(const float* p, int) { return *p; }
-  static V add(V a, V b) { return a + b; }
-  static V sub(V a, V b) { return a - b; }
-  static V mul(V a, V b) { return a * b; }
-  static V div(V a, V b) { return a / b; }
-  static V max(V a, V b) { return a > b ? a : b; }
-  static M gt(V a, V b) { return a > b; }
-  static M ge(V a, V b) { return a >= b; }
-  static M le(V a, V b) { return a <= b; }
-  static M eq(V a, V b) { return a == b; }
-  static M mand(M a, M b) { return a && b; }
-  static unsigned bits(M m) { return m; }
-  struct Counter {
-    int n = 0;
-    void add(M m) { n += m; }
-    int total() const { return n; }
-  };
-};
-#endif
 
 using CountFn = RowCounts (*)(const float*, const float*, const DepthBounds&, int, int);
 using ScanFn = RowCounts (*)(const ScanRow&, const DepthBounds&, int, int, float);
@@ -97,7 +30,7 @@ void distanceKernels([[maybe_unused]] SimdLevel level, CountFn& count, ScanFn& s
     return;
   }
 #endif
-  count = perception_detail::countRun<Sse2Ops>, scan = perception_detail::scanRun<Sse2Ops>;
+  count = perception_detail::countRun<perception_detail::Sse2Ops>, scan = perception_detail::scanRun<perception_detail::Sse2Ops>;
 }
 }  // namespace
 

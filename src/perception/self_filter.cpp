@@ -5,14 +5,10 @@
 #include <cstring>
 #include <limits>
 
+#include "filter_kernel.hpp"
+#include "float_ops_sse2.hpp"
 #include "setik/error.hpp"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#define SETIK_SELF_FILTER_SSE2 1
-#else
-#define SETIK_SELF_FILTER_SSE2 0
-#endif
+#include "setik/simd.hpp"
 
 namespace setik {
 
@@ -25,6 +21,17 @@ void SelfFilterOptions::validate() const {
 }
 
 namespace {
+using FilterFn = int (*)(const float*, const float*, float*, std::uint8_t*, float, int, int);
+
+// The widest per-pixel test of `level` this build has (filter_kernel.hpp).
+FilterFn filterKernel([[maybe_unused]] SimdLevel level) {
+#if defined(SETIK_X86_DISPATCH)
+  if (level == SimdLevel::Avx512) return perception_detail::filterRunAvx512;
+  if (level == SimdLevel::Avx) return perception_detail::filterRunAvx;
+#endif
+  return perception_detail::filterRun<perception_detail::Sse2Ops>;
+}
+
 RenderOptions filterRenderOptions() {
   RenderOptions o;
   o.labels = false;
@@ -94,6 +101,7 @@ void SelfFilter::filter(const Kinematics& kin, DepthView in, DepthImage& out, Ma
   const int w = in.width;
   const float t = static_cast<float>(options_.tolerance_m);
   const DepthImage& virt = renderer_.depth();
+  const FilterFn filter_run = filterKernel(simdLevel());
   for (int v = 0; v < in.height; ++v) {
     const float* dm_in = in.data + static_cast<std::size_t>(v) * w;
     float* dm = out.row(v);
@@ -111,40 +119,7 @@ void SelfFilter::filter(const Kinematics& kin, DepthView in, DepthImage& out, Ma
       std::memset(mrow, 0, r.u0);
       std::memset(mrow + r.u1 + 1, 0, w - r.u1 - 1);
     }
-    const float* dv = virt.row(v);
-    int removed = 0;
-    int u = r.u0;
-#if SETIK_SELF_FILTER_SSE2
-    // Four pixels at a time, the same float comparisons as the loop below (dv − t rounded to
-    // float as there; m valid ⟺ m > 0 and m < +inf, i.e. positive and finite).
-    const __m128 zero = _mm_setzero_ps(), inf = _mm_set1_ps(std::numeric_limits<float>::infinity()),
-                 vt = _mm_set1_ps(t);
-    for (; u + 3 <= r.u1; u += 4) {
-      const __m128 m = _mm_loadu_ps(dm_in + u), d = _mm_loadu_ps(dv + u);
-      const __m128 valid = _mm_and_ps(_mm_cmpgt_ps(m, zero), _mm_cmplt_ps(m, inf));
-      const __m128 front = _mm_and_ps(valid, _mm_cmple_ps(m, _mm_sub_ps(d, vt)));
-      const __m128 robot = _mm_andnot_ps(front, _mm_cmpgt_ps(d, zero));
-      const __m128 removes = _mm_and_ps(robot, valid);
-      _mm_storeu_ps(dm + u, _mm_andnot_ps(removes, m));
-      const int bits = _mm_movemask_ps(removes);
-      removed += (bits & 1) + ((bits >> 1) & 1) + ((bits >> 2) & 1) + ((bits >> 3) & 1);
-      if (mrow) {
-        const __m128i r16 = _mm_packs_epi32(_mm_castps_si128(robot), _mm_castps_si128(robot));
-        const int r8 = _mm_cvtsi128_si32(_mm_packs_epi16(r16, r16));  // 0xFF per robot pixel
-        std::memcpy(mrow + u, &r8, 4);
-      }
-    }
-#endif
-    for (; u <= r.u1; ++u) {
-      const float m = dm_in[u];
-      // The robot's pixel: inside its silhouette and not in front of it by more than t.
-      const bool robot = dv[u] > 0.0f && !(m > 0.0f && std::isfinite(m) && m <= dv[u] - t);
-      const bool removes = robot && m > 0.0f && std::isfinite(m);
-      dm[u] = removes ? 0.0f : m;
-      removed += removes;
-      if (mrow) mrow[u] = robot ? 255 : 0;
-    }
-    removed_ += removed;
+    removed_ += filter_run(dm_in, virt.row(v), dm, mrow, t, r.u0, r.u1);
   }
 }
 

@@ -1,11 +1,14 @@
-// The distance loops of distance_kernel.hpp, sixteen pixels at a time (AVX-512F; this file is
-// compiled with -mavx512f and -ffp-contract=off, and is only called when the CPU supports it).
+// The distance loops of distance_kernel.hpp and the self-filter test of filter_kernel.hpp,
+// sixteen pixels at a time (AVX-512F; this file is compiled with -mavx512f and
+// -ffp-contract=off, and is only called when the CPU supports AVX-512F).
 #include "distance_kernel.hpp"
+#include "filter_kernel.hpp"
 
 #if defined(__AVX512F__)
 #include <immintrin.h>
 
 #include <bit>
+#include <cstring>
 
 namespace setik::perception_detail {
 namespace {
@@ -26,6 +29,21 @@ struct Avx512Ops {
   static M le(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OS); }
   static M eq(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ); }
   static M mand(M a, M b) { return static_cast<M>(a & b); }
+  static M lt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OS); }
+  static M mandnot(M a, M b) { return static_cast<M>(~a & b); }
+  static V zeroWhere(M m, V v) { return _mm512_maskz_mov_ps(static_cast<M>(~m), v); }
+  static void store(float* p, V v) { _mm512_storeu_ps(p, v); }
+  static void storePartial(float* p, V v, int n) { _mm512_mask_storeu_ps(p, static_cast<M>((1u << n) - 1), v); }
+  static void storeMask(std::uint8_t* p, M m, int n) {
+    const __m128i bytes = _mm512_cvtepi32_epi8(_mm512_maskz_set1_epi32(m, -1));  // 0xFF per set lane
+    if (n == N) {
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(p), bytes);
+    } else {
+      alignas(16) std::uint8_t b[16];
+      _mm_store_si128(reinterpret_cast<__m128i*>(b), bytes);
+      std::memcpy(p, b, static_cast<std::size_t>(n));
+    }
+  }
   static unsigned bits(M m) { return m; }
   struct Counter {
     int n = 0;
@@ -40,6 +58,10 @@ RowCounts countRunAvx512(const float* d, const float* x, const DepthBounds& b, i
 }
 RowCounts scanRunAvx512(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr) {
   return scanRun<Avx512Ops>(row, b, ua, ub, thr);
+}
+
+int filterRunAvx512(const float* in, const float* virt, float* out, std::uint8_t* mask, float t, int ua, int ub) {
+  return filterRun<Avx512Ops>(in, virt, out, mask, t, ua, ub);
 }
 
 }  // namespace setik::perception_detail

@@ -1,11 +1,14 @@
-// The distance loops of distance_kernel.hpp, eight pixels at a time (AVX; this file is compiled
-// with -mavx and -ffp-contract=off, and is only called when the CPU supports AVX).
+// The distance loops of distance_kernel.hpp and the self-filter test of filter_kernel.hpp,
+// eight pixels at a time (AVX; this file is compiled with -mavx and -ffp-contract=off, and
+// is only called when the CPU supports AVX).
 #include "distance_kernel.hpp"
+#include "filter_kernel.hpp"
 
 #if defined(__AVX__)
 #include <immintrin.h>
 
 #include <bit>
+#include <cstring>
 
 namespace setik::perception_detail {
 namespace {
@@ -29,6 +32,21 @@ struct AvxOps {
   static M le(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LE_OS); }
   static M eq(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
   static M mand(M a, M b) { return _mm256_and_ps(a, b); }
+  static M lt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OS); }
+  static M mandnot(M a, M b) { return _mm256_andnot_ps(a, b); }
+  static V zeroWhere(M m, V v) { return _mm256_andnot_ps(m, v); }
+  static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
+  static __m256i lanes(int n) {
+    const auto lane = [n](int j) { return j < n ? -1 : 0; };
+    return _mm256_setr_epi32(lane(0), lane(1), lane(2), lane(3), lane(4), lane(5), lane(6), lane(7));
+  }
+  static void storePartial(float* p, V v, int n) { _mm256_maskstore_ps(p, lanes(n), v); }
+  static void storeMask(std::uint8_t* p, M m, int n) {
+    const __m128i m16 = _mm_packs_epi32(_mm_castps_si128(_mm256_castps256_ps128(m)),
+                                        _mm_castps_si128(_mm256_extractf128_ps(m, 1)));
+    const long long bytes = _mm_cvtsi128_si64(_mm_packs_epi16(m16, m16));  // 0xFF per set lane
+    std::memcpy(p, &bytes, static_cast<std::size_t>(n));
+  }
   static unsigned bits(M m) { return static_cast<unsigned>(_mm256_movemask_ps(m)); }
   struct Counter {
     int n = 0;
@@ -43,6 +61,10 @@ RowCounts countRunAvx(const float* d, const float* x, const DepthBounds& b, int 
 }
 RowCounts scanRunAvx(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr) {
   return scanRun<AvxOps>(row, b, ua, ub, thr);
+}
+
+int filterRunAvx(const float* in, const float* virt, float* out, std::uint8_t* mask, float t, int ua, int ub) {
+  return filterRun<AvxOps>(in, virt, out, mask, t, ua, ub);
 }
 
 }  // namespace setik::perception_detail
