@@ -212,14 +212,13 @@ PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Ei
   CountFn count_run;
   ScanFn scan_run;
   distanceKernels(simdLevel(), count_run, scan_run);
-  // Count-only pass over [ua, ub] of row v; returns the number of pixels in the depth window.
+  // Count-only pass over [ua, ub] of row v.
   auto count = [&](int v, int ua, int ub) {
     const std::size_t base = static_cast<std::size_t>(v) * w;
     const bool all_rays = ua >= finite_rays_[v].first && ub <= finite_rays_[v].second;
     const RowCounts c = count_run(d0 + base, all_rays ? nullptr : ray_xf_.data() + base, bounds, ua, ub);
     invalid += c.invalid;
     examined += c.examined;
-    return c.examined;
   };
   // Slow path of a pixel the float pass could not exclude.
   auto consider = [&](int u, int v) {

@@ -7,9 +7,8 @@
 #include <numbers>
 #include <thread>
 
-#include "setik/error.hpp"
-
 #include "cast_kernel.hpp"
+#include "setik/error.hpp"
 #include "setik/simd.hpp"
 
 #if defined(__SSE2__)
@@ -69,9 +68,7 @@ CastRectFn castRectFor([[maybe_unused]] SimdLevel level) {
   return nullptr;
 #endif
 }
-}  // namespace
 
-namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool sphereInterval(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double r, double& t0, double& t1) {

@@ -14,8 +14,9 @@
 // inside a shape's conservative projected bounding box are visited, and of those, for
 // primitives, only the 8×8 pixel tiles whose cone of rays meets one of a chain of balls
 // covering the primitive (a conservative test: the image is the same without it).
-// Cylinders and boxes are cast two pixels at a time (SSE2) with the very operations of
-// intersect(), so their depths are bit-identical to casting one ray at a time.
+// Cylinders and boxes are cast 2, 4 or 8 pixels at a time (SSE2, AVX, AVX-512: the widest the
+// CPU supports, setik/simd.hpp) with the very operations of intersect(), so their depths are
+// bit-identical to casting one ray at a time.
 // Near clip: surfaces closer than near_clip_m are cut away; a ray that starts inside a shape
 // (camera inside it, or the shape cut by the near plane) sees its inside (far) surface.
 // Sensor range: after all draws, finish() turns depths outside [min_range_m, max_range_m]
