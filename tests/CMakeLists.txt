@@ -39,6 +39,12 @@ foreach(src ${SETIK_TEST_SOURCES})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout})
 endforeach()
 
+# The environment's choice of instruction set, read once per process: a known and an unknown one.
+foreach(choice sse2 no_such_set)
+  add_test(NAME SimdEnvironment.${choice} COMMAND test_simd --gtest_filter=SimdEnvironment.*)
+  set_tests_properties(SimdEnvironment.${choice} PROPERTIES ENVIRONMENT SETIK_SIMD=${choice} TIMEOUT 60)
+endforeach()
+
 # The long sweeps, off by default. SETIK_LONG_SWEEPS (on in CI): 200 variants per case study
 # in test_sweep (SweepCaseStudies; 40 without). SETIK_LONG_CELL_SWEEPS (on in CI): the 200-run
 # randomized-cell sweeps of both case studies in test_cell_sweep (CellSweepCaseStudies.*Long;

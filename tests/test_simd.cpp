@@ -1,7 +1,9 @@
 // The vector instruction set in use: detected as the CPU reports it (Linux: /proc/cpuinfo's
-// flags, read independently of the compiler's CPU detection), and setSimdLevel() capped to it.
+// flags, read independently of the compiler's CPU detection), setSimdLevel() capped to it, and
+// the environment's choice (SETIK_SIMD, run by ctest with it set: tests/CMakeLists.txt).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -20,6 +22,23 @@ std::string cpuFlags() {
   return {};
 }
 }  // namespace
+
+// SETIK_SIMD is read at the first use of the level, so this test runs first and alone.
+TEST(SimdEnvironment, ChoosesTheLevelAtTheFirstUse) {
+  const char* env = std::getenv("SETIK_SIMD");
+  if (!env) GTEST_SKIP() << "SETIK_SIMD is not set";
+  testing::internal::CaptureStderr();
+  const SimdLevel level = simdLevel();
+  const std::string err = testing::internal::GetCapturedStderr();
+  if (std::string(env) == "sse2") {
+    EXPECT_EQ(level, SimdLevel::Sse2);
+    EXPECT_EQ(err, "");
+  } else {  // an unknown name: reported, and the supported level used
+    EXPECT_EQ(level, simdSupported());
+    EXPECT_NE(err.find("SETIK_SIMD=" + std::string(env) + " is not one of sse2, avx, avx512"), std::string::npos)
+        << err;
+  }
+}
 
 TEST(Simd, DetectsWhatTheCpuReports) {
 #if defined(__x86_64__)
