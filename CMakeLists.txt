@@ -58,17 +58,18 @@ target_include_directories(setik SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${consol
 target_compile_options(setik PRIVATE -Wall -Wextra)
 # x86-64: the inner loops also come in AVX and AVX-512 builds, chosen at run time by what the
 # CPU supports (include/setik/simd.hpp); without fused multiply-add, so that every build gives
-# the same bits.
+# the same bits. Every AVX CPU has popcnt; GCC 12 warns (maybe-uninitialized) inside its own
+# AVX-512 intrinsics.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_definitions(setik PRIVATE SETIK_X86_DISPATCH)
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/render/cast_kernel_avx.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx;-ffp-contract=off")
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/perception/kernels_avx.cpp
-    PROPERTIES COMPILE_OPTIONS "-mavx;-mpopcnt;-ffp-contract=off")  # every AVX CPU has popcnt
+    PROPERTIES COMPILE_OPTIONS "-mavx;-mpopcnt;-ffp-contract=off")
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/perception/kernels_avx512.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx512f;-mpopcnt;-ffp-contract=off;-Wno-maybe-uninitialized")
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/render/cast_kernel_avx512.cpp
-    PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off;-Wno-maybe-uninitialized")  # GCC 12 warns inside its own intrinsics
+    PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off;-Wno-maybe-uninitialized")
 endif()
 set_target_properties(setik PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_compile_definitions(setik PRIVATE SETIK_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/setik"

@@ -179,6 +179,14 @@ using bench::PclNearestPoint;
 using bench::PclQuery;
 using bench::PclSearch;
 
+// A new PCL cloud and structure from `filtered`, then one query per control point.
+void pclQueries(PclNearestPoint& pcl, const DepthImage& filtered, const Kinematics& kin, const Eigen::Isometry3d& X_CB,
+                const std::vector<ControlPoint>& cps, std::vector<PclNearest>& out) {
+  pcl.setFrame(filtered);
+  for (std::size_t i = 0; i < cps.size(); ++i)
+    out[i] = pcl.query(X_CB * (kin.X_B_link(cps[i].link_index) * cps[i].p_link));
+}
+
 // Self-filter, then cloud + new PCL structure + one query per control point, per frame.
 void BM_PclPipeline(benchmark::State& state) {
   const Frame f = frame(state.range(0));
@@ -196,9 +204,7 @@ void BM_PclPipeline(benchmark::State& state) {
   for (auto _ : state) {
     kin.update(f.q);
     filter.filter(kin, *f.depth, filtered);
-    pcl.setFrame(filtered);
-    for (std::size_t i = 0; i < cps.size(); ++i)
-      out[i] = pcl.query(X_CB * (kin.X_B_link(cps[i].link_index) * cps[i].p_link));
+    pclQueries(pcl, filtered, kin, X_CB, cps, out);
     benchmark::DoNotOptimize(out.data());
   }
   distanceCounters(state, out);
@@ -244,9 +250,7 @@ void BM_PclDistanceStage(benchmark::State& state) {
   const Eigen::Isometry3d X_CB = f.X_BC.inverse();
   std::vector<PclNearest> out(cps.size());
   for (auto _ : state) {
-    pcl.setFrame(filtered);
-    for (std::size_t i = 0; i < cps.size(); ++i)
-      out[i] = pcl.query(X_CB * (kin.X_B_link(cps[i].link_index) * cps[i].p_link));
+    pclQueries(pcl, filtered, kin, X_CB, cps, out);
     benchmark::DoNotOptimize(out.data());
   }
   distanceCounters(state, out);

@@ -339,6 +339,7 @@ TEST(SelfFilter, FastPathsEqualFullImageComputation) {
   std::uniform_real_distribution<double> U(-1, 1);
   Kinematics kin(model);
   long robot_px = 0;
+  const SimdLevel level_before = simdLevel();
   for (int k = 0; k < 10; ++k) {
     Eigen::VectorXd q = home();
     for (int j = 0; j < q.size(); ++j) q[j] += 1.2 * U(rng);
@@ -409,7 +410,7 @@ TEST(SelfFilter, FastPathsEqualFullImageComputation) {
       EXPECT_EQ(f.removedCount(), removed) << "pose " << k << " " << toString(level);
     }
   }
-  setSimdLevel(simdSupported());
+  setSimdLevel(level_before);
   EXPECT_GT(robot_px, 20000);  // the arm is in view
 }
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "distance_kernel.hpp"
-#include "float_ops_sse2.hpp"
+#include "baseline_ops.hpp"
 #include "setik/error.hpp"
 #include "setik/simd.hpp"
 
@@ -15,22 +15,19 @@ using perception_detail::DepthBounds;
 using perception_detail::RowCounts;
 using perception_detail::ScanRow;
 
-using CountFn = RowCounts (*)(const float*, const float*, const DepthBounds&, int, int);
-using ScanFn = RowCounts (*)(const ScanRow&, const DepthBounds&, int, int, float);
+struct DistanceKernels {
+  RowCounts (*count)(const float*, const float*, const DepthBounds&, int, int);
+  RowCounts (*scan)(const ScanRow&, const DepthBounds&, int, int, float);
+};
 
 // The widest loops of `level` this build has.
-void distanceKernels([[maybe_unused]] SimdLevel level, CountFn& count, ScanFn& scan) {
+DistanceKernels distanceKernels([[maybe_unused]] SimdLevel level) {
+  namespace pd = perception_detail;
 #if defined(SETIK_X86_DISPATCH)
-  if (level == SimdLevel::Avx512) {
-    count = perception_detail::countRunAvx512, scan = perception_detail::scanRunAvx512;
-    return;
-  }
-  if (level == SimdLevel::Avx) {
-    count = perception_detail::countRunAvx, scan = perception_detail::scanRunAvx;
-    return;
-  }
+  if (level == SimdLevel::Avx512) return {pd::countRunAvx512, pd::scanRunAvx512};
+  if (level == SimdLevel::Avx) return {pd::countRunAvx, pd::scanRunAvx};
 #endif
-  count = perception_detail::countRun<perception_detail::Sse2Ops>, scan = perception_detail::scanRun<perception_detail::Sse2Ops>;
+  return {pd::countRun<pd::BaselineOps>, pd::scanRun<pd::BaselineOps>};
 }
 }  // namespace
 
@@ -209,14 +206,12 @@ PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Ei
   int invalid = 0, examined = 0, rejected = 0;
 
   const DepthBounds bounds{lo_valid, hi_valid, d_hi, d_lo_raw};
-  CountFn count_run;
-  ScanFn scan_run;
-  distanceKernels(simdLevel(), count_run, scan_run);
+  const DistanceKernels kernels = distanceKernels(simdLevel());
   // Count-only pass over [ua, ub] of row v.
   auto count = [&](int v, int ua, int ub) {
     const std::size_t base = static_cast<std::size_t>(v) * w;
     const bool all_rays = ua >= finite_rays_[v].first && ub <= finite_rays_[v].second;
-    const RowCounts c = count_run(d0 + base, all_rays ? nullptr : ray_xf_.data() + base, bounds, ua, ub);
+    const RowCounts c = kernels.count(d0 + base, all_rays ? nullptr : ray_xf_.data() + base, bounds, ua, ub);
     invalid += c.invalid;
     examined += c.examined;
   };
@@ -256,7 +251,7 @@ PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Ei
                         return static_cast<float>(x.best) + x.slack;
                       },
                       &ctx};
-    const RowCounts c = scan_run(row, bounds, ua, ub, static_cast<float>(best) + slack);
+    const RowCounts c = kernels.scan(row, bounds, ua, ub, static_cast<float>(best) + slack);
     invalid += c.invalid;
     examined += c.examined;
   };

@@ -9,9 +9,9 @@
 // float, no fused multiply-add), so the pixels counted and handed over are the same at every
 // width; a group of pixels is handed over in increasing u, as one pixel at a time would be.
 //
-// Written once over a vector type (Ops) and compiled for each instruction set: SSE2 in
-// depth_distance.cpp, AVX and AVX-512 in distance_kernel_avx*.cpp (each with its -m flag and
-// -ffp-contract=off). Internal linkage, so that each translation unit keeps its own copy.
+// Written once over a vector type (Ops) and compiled for each instruction set: the baseline
+// (baseline_ops.hpp) in depth_distance.cpp, AVX and AVX-512 in kernels_avx*.cpp (each with its
+// -m flag and -ffp-contract=off). Internal linkage, so that each translation unit keeps its own copy.
 //
 // Ops provides: V (N floats), M (N lane flags); set1, load, loadPartial(p, n) (p[0..n) in the
 // first n lanes, n < N, reading nothing past them), add, sub, mul, div, max (max(a, b) =
@@ -61,35 +61,59 @@ inline int countBits(unsigned x) {
 #endif
 }
 
+// The depth tests of DepthBounds on a group of pixels.
+template <class Ops>
+struct DepthTests {
+  using V = typename Ops::V;
+  using M = typename Ops::M;
+  V lo, hi, dhi, dlo;
+  explicit DepthTests(const DepthBounds& b)
+      : lo(Ops::set1(b.lo_valid)), hi(Ops::set1(b.hi_valid)), dhi(Ops::set1(b.d_hi)), dlo(Ops::set1(b.d_lo)) {}
+  M validDepth(V d) const { return Ops::mand(Ops::gt(d, lo), Ops::le(d, hi)); }
+  M inWindow(M valid, V d) const { return Ops::mand(valid, Ops::mand(Ops::le(d, dhi), Ops::ge(d, dlo))); }
+};
+
+// The counts of one run, group by group; in a partial last group of n lanes, the lanes past
+// the run are not counted.
+template <class Ops>
+struct RunCounter {
+  typename Ops::Counter valid, in;
+  int valid_tail = 0, in_tail = 0;
+  void add(typename Ops::M v, typename Ops::M i, int n) {
+    if (n == Ops::N) {
+      valid.add(v), in.add(i);
+    } else {
+      const unsigned lanes = (1u << n) - 1;
+      valid_tail += countBits(Ops::bits(v) & lanes), in_tail += countBits(Ops::bits(i) & lanes);
+    }
+  }
+  RowCounts counts(int pixels) const {
+    RowCounts c;
+    c.invalid = pixels - (valid.total() + valid_tail);
+    c.examined = in.total() + in_tail;
+    return c;
+  }
+};
+
 // x = nullptr: every ray of the run is finite (x is not read).
 template <class Ops, bool kRays>
 RowCounts countRunWith(const float* d, const float* x, const DepthBounds& b, int ua, int ub) {
   using V = typename Ops::V;
   using M = typename Ops::M;
   constexpr int N = Ops::N;
-  const V lo = Ops::set1(b.lo_valid), hi = Ops::set1(b.hi_valid), dhi = Ops::set1(b.d_hi), dlo = Ops::set1(b.d_lo);
-  typename Ops::Counter n_valid, n_in;
-  int valid_tail = 0, in_tail = 0;
+  const DepthTests<Ops> tests(b);
+  RunCounter<Ops> counter;
   for (int u = ua; u <= ub; u += N) {
     const int n = ub - u + 1 < N ? ub - u + 1 : N;
     const V di = n == N ? Ops::load(d + u) : Ops::loadPartial(d + u, n);
-    M valid = Ops::mand(Ops::gt(di, lo), Ops::le(di, hi));
+    M valid = tests.validDepth(di);
     if constexpr (kRays) {
       const V xi = n == N ? Ops::load(x + u) : Ops::loadPartial(x + u, n);
       valid = Ops::mand(valid, Ops::eq(xi, xi));
     }
-    const M in = Ops::mand(valid, Ops::mand(Ops::le(di, dhi), Ops::ge(di, dlo)));
-    if (n == N) {
-      n_valid.add(valid), n_in.add(in);
-    } else {  // the lanes past the run are not counted
-      const unsigned lanes = (1u << n) - 1;
-      valid_tail += countBits(Ops::bits(valid) & lanes), in_tail += countBits(Ops::bits(in) & lanes);
-    }
+    counter.add(valid, tests.inWindow(valid, di), n);
   }
-  RowCounts c;
-  c.invalid = (ub - ua + 1) - (n_valid.total() + valid_tail);
-  c.examined = n_in.total() + in_tail;
-  return c;
+  return counter.counts(ub - ua + 1);
 }
 
 template <class Ops>
@@ -104,23 +128,18 @@ RowCounts scanRun(const ScanRow& r, const DepthBounds& b, int ua, int ub, float 
   using V = typename Ops::V;
   using M = typename Ops::M;
   constexpr int N = Ops::N;
-  const V lo = Ops::set1(b.lo_valid), hi = Ops::set1(b.hi_valid), dhi = Ops::set1(b.d_hi), dlo = Ops::set1(b.d_lo);
+  const DepthTests<Ops> tests(b);
   const V Px = Ops::set1(r.Px), Py = Ops::set1(r.Py), Pz = Ops::set1(r.Pz), one = Ops::set1(1.0f);
   V vthr = Ops::set1(thr);
-  typename Ops::Counter n_valid, n_in;
-  int valid_tail = 0, in_tail = 0;
+  RunCounter<Ops> counter;
   for (int u = ua; u <= ub; u += N) {
     const int n = ub - u + 1 < N ? ub - u + 1 : N;
     const unsigned lanes = (1u << n) - 1;
     const V di = n == N ? Ops::load(r.d + u) : Ops::loadPartial(r.d + u, n);
     const V xi = n == N ? Ops::load(r.x + u) : Ops::loadPartial(r.x + u, n);
-    const M valid = Ops::mand(Ops::mand(Ops::gt(di, lo), Ops::le(di, hi)), Ops::eq(xi, xi));
-    const M in = Ops::mand(valid, Ops::mand(Ops::le(di, dhi), Ops::ge(di, dlo)));
-    if (n == N) {
-      n_valid.add(valid), n_in.add(in);
-    } else {
-      valid_tail += countBits(Ops::bits(valid) & lanes), in_tail += countBits(Ops::bits(in) & lanes);
-    }
+    const M valid = Ops::mand(tests.validDepth(di), Ops::eq(xi, xi));
+    const M in = tests.inWindow(valid, di);
+    counter.add(valid, in, n);
     if (!(Ops::bits(in) & lanes)) continue;
     const V yi = n == N ? Ops::load(r.y + u) : Ops::loadPartial(r.y + u, n);
     // t_line = rᵀP / ‖r‖², t = max(d, t_line), e = ‖t·r − P‖² (r = (x, y, 1)).
@@ -134,10 +153,7 @@ RowCounts scanRun(const ScanRow& r, const DepthBounds& b, int ua, int ub, float 
     for (; bits; bits &= bits - 1) thr = r.consider(r.ctx, u + std::countr_zero(bits));
     vthr = Ops::set1(thr);
   }
-  RowCounts c;
-  c.invalid = (ub - ua + 1) - (n_valid.total() + valid_tail);
-  c.examined = n_in.total() + in_tail;
-  return c;
+  return counter.counts(ub - ua + 1);
 }
 
 }  // namespace

@@ -4,10 +4,11 @@
 // the virtual depth d > 0 and not (m valid and m <= d − t); a valid robot pixel is removed
 // (set to 0). The same float operations as one pixel at a time, at every width.
 //
-// Written once over a vector type (Ops, as in distance_kernel.hpp, plus: lt; mnot-free
-// zeroWhere(m, v) = m ? 0 : v; store and storePartial(p, v, n); storeMask(p, m, n), n bytes
-// 0xFF where m, else 0), compiled for SSE2 in self_filter.cpp and for AVX and AVX-512 in
-// kernels_avx*.cpp. Internal linkage, so that each translation unit keeps its own copy.
+// Written once over a vector type (Ops, as in distance_kernel.hpp, plus: lt, mandnot(a, b) =
+// ¬a ∧ b, zeroWhere(m, v) = m ? 0 : v, store and storePartial(p, v, n), storeMask(p, m, n): n
+// bytes 0xFF where m, else 0), compiled for the baseline (baseline_ops.hpp) in self_filter.cpp
+// and for AVX and AVX-512 in kernels_avx*.cpp. Internal linkage, so that each translation unit
+// keeps its own copy.
 #include <cstdint>
 
 namespace setik::perception_detail {

@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <limits>
 
 #include "filter_kernel.hpp"
-#include "float_ops_sse2.hpp"
+#include "baseline_ops.hpp"
 #include "setik/error.hpp"
 #include "setik/simd.hpp"
 
@@ -29,7 +28,7 @@ FilterFn filterKernel([[maybe_unused]] SimdLevel level) {
   if (level == SimdLevel::Avx512) return perception_detail::filterRunAvx512;
   if (level == SimdLevel::Avx) return perception_detail::filterRunAvx;
 #endif
-  return perception_detail::filterRun<perception_detail::Sse2Ops>;
+  return perception_detail::filterRun<perception_detail::BaselineOps>;
 }
 
 RenderOptions filterRenderOptions() {

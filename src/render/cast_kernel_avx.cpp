@@ -1,5 +1,5 @@
-// The rectangle cast of cast_kernel.hpp, four pixels at a time (AVX; this file is compiled with -mavx
-// and -ffp-contract=off, and is only called when the CPU supports AVX).
+// The rectangle cast of cast_kernel.hpp, four pixels at a time (AVX; this file is compiled with
+// -mavx and -ffp-contract=off, and is only called when the CPU supports AVX).
 #include "cast_kernel.hpp"
 
 #if defined(__AVX__)
@@ -30,6 +30,7 @@ struct AvxOps {
   static M mor(M a, M b) { return _mm256_or_pd(a, b); }
   static M mnot(M a) { return _mm256_xor_pd(a, _mm256_castsi256_pd(_mm256_set1_epi64x(-1))); }
   static M mandnot(M a, M b) { return _mm256_andnot_pd(a, b); }
+  // Not _mm256_blendv_pd: GCC 12 turns a blend on a comparison into one branch per lane here.
   static V select(M m, V p, V q) { return _mm256_or_pd(_mm256_and_pd(m, p), _mm256_andnot_pd(m, q)); }
   static int bits(M m) { return _mm256_movemask_pd(m); }
   static void storeFloats(float* z, V t) { _mm_store_ps(z, _mm256_cvtpd_ps(t)); }

@@ -1,5 +1,5 @@
-// The rectangle cast of cast_kernel.hpp, eight pixels at a time (AVX-512F; this file is compiled with
-// -mavx512f and -ffp-contract=off, and is only called when the CPU supports AVX-512F).
+// The rectangle cast of cast_kernel.hpp, eight pixels at a time (AVX-512F; this file is compiled
+// with -mavx512f and -ffp-contract=off, and is only called when the CPU supports AVX-512F).
 #include "cast_kernel.hpp"
 
 #if defined(__AVX512F__)

@@ -507,24 +507,23 @@ void DepthRenderer::rasterize(const Primitive& p, int v_begin, int v_end) {
     k.near_clip = zn;
     k.id = id;
   }
+  // The kernel's image, with pixel() as its one-ray fallback.
+  struct Fallback {
+    decltype(pixel)& cast_pixel;
+    float* depth;
+    std::int32_t* labels;
+    int w;
+  } fallback{pixel, depth_.data.data(), options_.labels ? labels_.data.data() : nullptr, w};
+  const CastImage image{rx, ry, fallback.depth, fallback.labels, w,
+                        [](void* c, int u, int v) {
+                          auto& f = *static_cast<Fallback*>(c);
+                          const std::size_t base = static_cast<std::size_t>(v) * f.w;
+                          f.cast_pixel(u, base, f.depth + base, f.labels ? f.labels + base : nullptr);
+                        },
+                        &fallback};
   // Pixels [ua, ub] × [va, ve).
   auto pixels = [&](int ua, int ub, int va, int vend) {
-    if (cast_rect) {
-      // The kernel's one-ray fallback: pixel() of row v.
-      struct Context {
-        decltype(pixel)& cast_pixel;
-        DepthRenderer& self;
-        int w;
-      } ctx{pixel, *this, w};
-      const CastImage image{rx, ry, depth_.data.data(), options_.labels ? labels_.data.data() : nullptr, w,
-                            [](void* c, int u, int v) {
-                              auto& x = *static_cast<Context*>(c);
-                              x.cast_pixel(u, static_cast<std::size_t>(v) * x.w, x.self.depth_.row(v),
-                                           x.self.options_.labels ? x.self.labels_.row(v) : nullptr);
-                            },
-                            &ctx};
-      return cast_rect(k, image, ua, ub, va, vend);
-    }
+    if (cast_rect) return cast_rect(k, image, ua, ub, va, vend);
     for (int v = va; v < vend; ++v) {
       float* drow = depth_.row(v);
       std::int32_t* lrow = options_.labels ? labels_.row(v) : nullptr;

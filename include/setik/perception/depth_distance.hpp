@@ -34,8 +34,8 @@
 //    of free space: callers decide (see pixels_valid / pixels_invalid). A camera blocked close
 //    up by a measured surface (d_o < d_p) casts its shadow over P: distance ≈ 0.
 // Speed (the result is that of the plain double-precision scan): a float pass over the window
-// (4, 8 or 16 pixels at a time: SSE2, AVX, AVX-512, setik/simd.hpp) finds the few pixels that may be within its rounding-error bound of
-// the best so far, which are then evaluated in double; rows are visited from P's row
+// (4, 8 or 16 pixels at a time: SSE2, AVX, AVX-512, setik/simd.hpp) finds the few pixels that
+// may be within its rounding-error bound of the best so far, which are then evaluated in double; rows are visited from P's row
 // outwards, and rows and columns whose rays all pass farther from P than the best so far are
 // only counted. No heap allocation in evaluate().
 #include <Eigen/Core>

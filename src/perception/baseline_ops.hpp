@@ -1,7 +1,7 @@
 #pragma once
-// The float vector operations of the perception kernels (distance_kernel.hpp, filter_kernel.hpp)
-// for SSE2, the x86-64 baseline: four pixels at a time; elsewhere one pixel at a time with the
-// same operations. Internal linkage (see the kernels).
+// BaselineOps: the float vector operations of the perception kernels (distance_kernel.hpp,
+// filter_kernel.hpp) on the build's baseline: SSE2 on x86-64, four pixels at a time; elsewhere
+// one pixel at a time with the same operations. Internal linkage (see the kernels).
 #include <cstdint>
 #include <cstring>
 
@@ -13,7 +13,7 @@ namespace setik::perception_detail {
 namespace {
 
 #if defined(__SSE2__)
-struct Sse2Ops {
+struct BaselineOps {
   using V = __m128;
   using M = __m128;
   static constexpr int N = 4;
@@ -61,7 +61,7 @@ struct Sse2Ops {
 };
 #else
 // Portable: one pixel at a time, the same operations.
-struct Sse2Ops {
+struct BaselineOps {
   using V = float;
   using M = bool;
   static constexpr int N = 1;
@@ -92,7 +92,6 @@ struct Sse2Ops {
   };
 };
 #endif
-
 
 }  // namespace
 }  // namespace setik::perception_detail
