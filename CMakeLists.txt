@@ -59,7 +59,8 @@ target_compile_options(setik PRIVATE -Wall -Wextra)
 # x86-64: the inner loops also come in AVX and AVX-512 builds, chosen at run time by what the
 # CPU supports (include/setik/simd.hpp); without fused multiply-add, so that every build gives
 # the same bits. Every AVX CPU has popcnt; GCC 12 warns (maybe-uninitialized) inside its own
-# AVX-512 intrinsics.
+# AVX-512 intrinsics (maybe-uninitialized, and uninitialized where _mm512_undefined_ps() feeds
+# a masked builtin).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_definitions(setik PRIVATE SETIK_X86_DISPATCH)
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/render/cast_kernel_avx.cpp
@@ -67,7 +68,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILE
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/perception/kernels_avx.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx;-mpopcnt;-ffp-contract=off")
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/perception/kernels_avx512.cpp
-    PROPERTIES COMPILE_OPTIONS "-mavx512f;-mpopcnt;-ffp-contract=off;-Wno-maybe-uninitialized")
+    PROPERTIES COMPILE_OPTIONS "-mavx512f;-mpopcnt;-ffp-contract=off;-Wno-maybe-uninitialized;-Wno-uninitialized")
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/render/cast_kernel_avx512.cpp
     PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off;-Wno-maybe-uninitialized")
 endif()

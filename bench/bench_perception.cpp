@@ -88,6 +88,7 @@ void BM_SelfFilterOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_SelfFilterOnly)->ArgName("robot")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
+// tiles: 1 = the points share one DepthTiles (as ObstaclePerception does), 0 = each alone.
 void BM_DepthSpaceDistancesOnly(benchmark::State& state) {
   const Scene& s = scene();
   ObstaclePerception p(s.model, s.camera, s.X_BC, s.points);
@@ -97,12 +98,13 @@ void BM_DepthSpaceDistancesOnly(benchmark::State& state) {
   Kinematics kin(s.model);
   kin.update(s.q);
   std::vector<PointDistance> out(s.points.size());
+  DepthTiles tiles(s.camera.width(), s.camera.height());
   for (auto _ : state) {
-    eval.evaluate(filtered, s.X_BC, kin, s.points, out);
+    eval.evaluate(filtered, s.X_BC, kin, s.points, out, 0, state.range(0) ? &tiles : nullptr);
     benchmark::DoNotOptimize(out.data());
   }
 }
-BENCHMARK(BM_DepthSpaceDistancesOnly)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DepthSpaceDistancesOnly)->ArgName("tiles")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void BM_BruteForcePointCloudBaseline(benchmark::State& state) {
   const Scene& s = scene();

@@ -140,8 +140,9 @@ void BM_OursDistanceStage(benchmark::State& state) {
   Kinematics kin(f.model);
   kin.update(f.q);
   std::vector<PointDistance> out(cps.size());
+  DepthTiles tiles(f.camera->width(), f.camera->height());
   for (auto _ : state) {
-    eval.evaluate(filtered, f.X_BC, kin, cps, out);
+    eval.evaluate(filtered, f.X_BC, kin, cps, out, 0, &tiles);
     benchmark::DoNotOptimize(out.data());
   }
   distanceCounters(state, out);

@@ -32,8 +32,10 @@ Isometry3d randomPose(std::mt19937& rng) {
   return X;
 }
 
-// A random scene: primitives, a back wall, sensor noise, dropouts (0) and NaNs.
-DepthImage randomFrame(const CameraModel& cam, DepthRenderer& r, std::mt19937& rng) {
+// A random scene: primitives, a back wall, sensor noise, and invalid pixels (0, NaN): scattered
+// over the frame, or (clustered = true) in a few rectangular holes, with one patch of +inf,
+// so that whole tiles are valid and the tile summaries' shortcuts are taken.
+DepthImage randomFrame(DepthRenderer& r, std::mt19937& rng, bool clustered = false) {
   std::uniform_real_distribution<double> U(0, 1);
   std::vector<Shape> shapes;
   const int n = 3 + static_cast<int>(U(rng) * 6);
@@ -51,11 +53,20 @@ DepthImage randomFrame(const CameraModel& cam, DepthRenderer& r, std::mt19937& r
   DepthImage d = r.depth();
   std::normal_distribution<double> noise(0, 0.002);
   for (float& z : d.data) {
-    const double p = U(rng);
+    const double p = clustered ? 1.0 : U(rng);
     if (p < 0.03) z = 0.0f;
     else if (p < 0.04) z = std::numeric_limits<float>::quiet_NaN();
     else if (z > 0) z = static_cast<float>(z + noise(rng));
   }
+  if (clustered)
+    for (int k = 0; k < 6; ++k) {
+      const int u0 = static_cast<int>(U(rng) * d.width), v0 = static_cast<int>(U(rng) * d.height);
+      const int du = 1 + static_cast<int>(U(rng) * 60), dv = 1 + static_cast<int>(U(rng) * 40);
+      const float hole = k == 0 ? std::numeric_limits<float>::infinity()
+                                : (k % 2 ? 0.0f : std::numeric_limits<float>::quiet_NaN());
+      for (int v = v0; v < std::min(d.height, v0 + dv); ++v)
+        for (int u = u0; u < std::min(d.width, u0 + du); ++u) d.at(u, v) = hole;
+    }
   return d;
 }
 
@@ -93,37 +104,49 @@ void expectWindowCounts(const CameraModel& cam, const DepthDistanceOptions& opt,
   EXPECT_EQ(got.pixels_examined, examined);
 }
 
+// Every point twice: alone (evaluate(p)), and with the frame's other points sharing one
+// DepthTiles (reused across frames, so a stale summary would show). Both against brute force;
+// the shared evaluation must also give the lone one's result, field for field.
 void compareWithBruteForce(const CameraModel& cam, DepthDistanceOptions opt, int frames, int points, unsigned seed) {
   DepthRenderer r(cam);
   DepthDistanceEvaluator eval(cam, opt);
+  DepthTiles tiles(cam.width(), cam.height());
   BruteForceDistance brute(cam, opt.rho_m, opt.min_valid_depth_m, opt.max_valid_depth_m, opt.shadows_from_any_depth);
   std::mt19937 rng(seed);
   int found = 0, total = 0, shadows = 0;
   double worst = 0;
   for (int f = 0; f < frames; ++f) {
-    const DepthImage d = randomFrame(cam, r, rng);
+    const DepthImage d = randomFrame(r, rng, f % 2 == 1);
     brute.setFrame(d);
     // Random camera pose in the base frame: results must not depend on it except via p_B.
     const Isometry3d X_BC = randomPose(rng);
-    for (int i = 0; i < points; ++i) {
-      const Vector3d P_C = randomPoint(rng, i);
-      const PointDistance got = eval.evaluate(d, X_BC, X_BC * P_C);
-      const test_support::BruteForceResult want = brute.query(P_C);
+    std::vector<Vector3d> P_C(static_cast<std::size_t>(points)), p_B(P_C.size());
+    for (std::size_t i = 0; i < P_C.size(); ++i) P_C[i] = randomPoint(rng, static_cast<int>(i)), p_B[i] = X_BC * P_C[i];
+    std::vector<PointDistance> shared(P_C.size());
+    eval.evaluate(d, X_BC, p_B, shared, 0, &tiles);
+    for (std::size_t i = 0; i < P_C.size(); ++i) {
+      const PointDistance got = eval.evaluate(d, X_BC, p_B[i]);
+      const test_support::BruteForceResult want = brute.query(P_C[i]);
       ++total;
-      expectWindowCounts(cam, opt, d, P_C, eval, got);
-      ASSERT_EQ(got.found, want.found) << "frame " << f << " point " << i << " P_C " << P_C.transpose()
-                                       << " brute " << want.distance_m << " got " << got.distance_m;
-      EXPECT_NEAR((got.p_C_point - P_C).norm(), 0, 1e-9);
-      if (!want.found) continue;
-      ++found;
-      shadows += got.shadow;
-      worst = std::max(worst, std::abs(got.distance_m - want.distance_m));
-      ASSERT_NEAR(got.distance_m, want.distance_m, 1e-6) << "frame " << f << " point " << i;
-      // The reported point is at the reported distance, and consistent across frames.
-      EXPECT_NEAR((got.p_C_obstacle - P_C).norm(), got.distance_m, 1e-6);
-      EXPECT_NEAR((got.p_B_obstacle - X_BC * got.p_C_obstacle).norm(), 0, 1e-9);
-      EXPECT_LE(got.distance_m, opt.rho_m);
-      EXPECT_GT(got.pixels_examined, 0);
+      for (const PointDistance* g : {&got, static_cast<const PointDistance*>(&shared[i])}) {
+        expectWindowCounts(cam, opt, d, P_C[i], eval, *g);
+        ASSERT_EQ(g->found, want.found) << "frame " << f << " point " << i << " P_C " << P_C[i].transpose()
+                                        << " brute " << want.distance_m << " got " << g->distance_m;
+        EXPECT_NEAR((g->p_C_point - P_C[i]).norm(), 0, 1e-9);
+        if (!want.found) continue;
+        worst = std::max(worst, std::abs(g->distance_m - want.distance_m));
+        ASSERT_NEAR(g->distance_m, want.distance_m, 1e-6) << "frame " << f << " point " << i;
+        // The reported point is at the reported distance, and consistent across frames.
+        EXPECT_NEAR((g->p_C_obstacle - P_C[i]).norm(), g->distance_m, 1e-6);
+        EXPECT_NEAR((g->p_B_obstacle - X_BC * g->p_C_obstacle).norm(), 0, 1e-9);
+        EXPECT_LE(g->distance_m, opt.rho_m);
+        EXPECT_GT(g->pixels_examined, 0);
+      }
+      EXPECT_EQ(shared[i].distance_m, got.distance_m);
+      EXPECT_EQ(shared[i].u, got.u);
+      EXPECT_EQ(shared[i].v, got.v);
+      found += want.found;
+      shadows += want.found && got.shadow;
     }
   }
 
@@ -154,27 +177,38 @@ TEST(DepthDistance, SameResultAtEveryInstructionSet) {
   for (const CameraModel& cam : {kinect(), kinectDistorted()}) {
     DepthRenderer r(cam);
     DepthDistanceEvaluator eval(cam, {}, OutlierRejectionOptions{});
-    for (int f = 0; f < 3; ++f) {
-      const DepthImage d = randomFrame(cam, r, rng);
+    DepthTiles tiles(cam.width(), cam.height());
+    for (int f = 0; f < 4; ++f) {
+      const DepthImage d = randomFrame(r, rng, f % 2 == 1);
       const Isometry3d X_BC = randomPose(rng);
       for (int i = 0; i < 40; ++i) {
         const Vector3d p_B = X_BC * randomPoint(rng, i);
+        // Alone, and through a DepthTiles (its tile summaries at the same level).
+        auto both = [&](PointDistance& alone, PointDistance& tiled) {
+          alone = eval.evaluate(d, X_BC, p_B);
+          eval.evaluate(d, X_BC, std::span(&p_B, 1), std::span(&tiled, 1), 0, &tiles);
+        };
         setSimdLevel(SimdLevel::Sse2);
-        const PointDistance ref = eval.evaluate(d, X_BC, p_B);
+        PointDistance ref, ref_tiled, alone, tiled;
+        both(ref, ref_tiled);
+        EXPECT_EQ(ref_tiled.pixels_invalid, ref.pixels_invalid);
+        EXPECT_EQ(ref_tiled.pixels_examined, ref.pixels_examined);
         for (SimdLevel level : {SimdLevel::Avx, SimdLevel::Avx512}) {
           if (level > simdSupported()) continue;
           setSimdLevel(level);
-          const PointDistance got = eval.evaluate(d, X_BC, p_B);
+          both(alone, tiled);
+          for (const auto& [got, want] : {std::pair{&alone, &ref}, std::pair{&tiled, &ref_tiled}}) {
+            EXPECT_EQ(got->found, want->found);
+            EXPECT_EQ(got->distance_m, want->distance_m);
+            EXPECT_EQ(got->u, want->u);
+            EXPECT_EQ(got->v, want->v);
+            EXPECT_EQ(got->pixels_invalid, want->pixels_invalid);
+            EXPECT_EQ(got->pixels_examined, want->pixels_examined);
+            EXPECT_EQ(got->pixels_rejected, want->pixels_rejected) << toString(level);
+            EXPECT_EQ(got->shadow, want->shadow);
+            EXPECT_EQ(got->pixels_in_window, want->pixels_in_window);
+          }
           ++compared;
-          EXPECT_EQ(got.found, ref.found);
-          EXPECT_EQ(got.distance_m, ref.distance_m);
-          EXPECT_EQ(got.u, ref.u);
-          EXPECT_EQ(got.v, ref.v);
-          EXPECT_EQ(got.shadow, ref.shadow);
-          EXPECT_EQ(got.pixels_in_window, ref.pixels_in_window);
-          EXPECT_EQ(got.pixels_invalid, ref.pixels_invalid);
-          EXPECT_EQ(got.pixels_examined, ref.pixels_examined);
-          EXPECT_EQ(got.pixels_rejected, ref.pixels_rejected) << toString(level);
         }
         found += ref.found;
       }
@@ -184,6 +218,12 @@ TEST(DepthDistance, SameResultAtEveryInstructionSet) {
   if (simdSupported() == SimdLevel::Sse2) GTEST_SKIP() << "the CPU has no wider instruction set";
   EXPECT_GT(found, 20);
   EXPECT_GT(compared, 200);
+}
+
+// An image whose size is not a multiple of the tile size: partial tiles at the right and bottom.
+TEST(DepthDistance, AgreesWithBruteForceOnAnOddSizedImage) {
+  const CameraModel cam(333, 251, 240.2, 240.9, 166.3, 124.7, {0.09, -0.27, 0.0002, -0.0005, 0.1});
+  compareWithBruteForce(cam, {}, 8, 60, 4);
 }
 
 TEST(DepthDistance, AgreesWithBruteForceLiteralDepthWindow) {
@@ -350,4 +390,11 @@ TEST(DepthDistance, BadInputs) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("320x240"), std::string::npos);
   }
+  DepthTiles small(320, 240);
+  std::vector<Vector3d> p{Vector3d(0, 0, 1)};
+  std::vector<PointDistance> out(1);
+  const DepthImage frame(cam.width(), cam.height(), 1.0f);
+  EXPECT_THROW(eval.evaluate(frame, Isometry3d::Identity(), p, out, 0, &small), Error);
+  EXPECT_THROW(DepthTiles(0, 10), Error);
+  EXPECT_THROW(DepthDistanceEvaluator(CameraModel(8200, 2, 4000, 4000, 4100, 1)), Error);  // wider than 8192 px
 }

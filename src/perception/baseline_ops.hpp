@@ -29,6 +29,16 @@ struct BaselineOps {
   static V mul(V a, V b) { return _mm_mul_ps(a, b); }
   static V div(V a, V b) { return _mm_div_ps(a, b); }
   static V max(V a, V b) { return _mm_max_ps(a, b); }
+  static V min(V a, V b) { return _mm_min_ps(a, b); }
+  static V select(M m, V a, V b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
+  static float hmin(V v) {
+    v = _mm_min_ps(v, _mm_shuffle_ps(v, v, 0x4E));
+    return _mm_cvtss_f32(_mm_min_ps(v, _mm_shuffle_ps(v, v, 0xB1)));
+  }
+  static float hmax(V v) {
+    v = _mm_max_ps(v, _mm_shuffle_ps(v, v, 0x4E));
+    return _mm_cvtss_f32(_mm_max_ps(v, _mm_shuffle_ps(v, v, 0xB1)));
+  }
   static M gt(V a, V b) { return _mm_cmpgt_ps(a, b); }
   static M ge(V a, V b) { return _mm_cmpge_ps(a, b); }
   static M le(V a, V b) { return _mm_cmple_ps(a, b); }
@@ -73,6 +83,10 @@ struct BaselineOps {
   static V mul(V a, V b) { return a * b; }
   static V div(V a, V b) { return a / b; }
   static V max(V a, V b) { return a > b ? a : b; }
+  static V min(V a, V b) { return a < b ? a : b; }
+  static V select(M m, V a, V b) { return m ? a : b; }
+  static float hmin(V v) { return v; }
+  static float hmax(V v) { return v; }
   static M gt(V a, V b) { return a > b; }
   static M ge(V a, V b) { return a >= b; }
   static M le(V a, V b) { return a <= b; }

@@ -1,7 +1,9 @@
 #include "setik/perception/depth_distance.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <string>
 
 #include "distance_kernel.hpp"
 #include "baseline_ops.hpp"
@@ -12,22 +14,23 @@ namespace setik {
 
 namespace {
 using perception_detail::DepthBounds;
-using perception_detail::RowCounts;
-using perception_detail::ScanRow;
+using perception_detail::PixelCounts;
+using perception_detail::ScanRect;
 
 struct DistanceKernels {
-  RowCounts (*count)(const float*, const float*, const DepthBounds&, int, int);
-  RowCounts (*scan)(const ScanRow&, const DepthBounds&, int, int, float);
+  PixelCounts (*count)(const float*, const float*, std::size_t, int, const DepthBounds&, int, int);
+  PixelCounts (*scan)(const ScanRect&, const DepthBounds&, int, int, float);
+  void (*summarize)(const float*, const float*, std::size_t, int, int, const DepthBounds&, DepthTiles::Summary*);
 };
 
 // The widest loops of `level` this build has.
 DistanceKernels distanceKernels([[maybe_unused]] SimdLevel level) {
   namespace pd = perception_detail;
 #if defined(SETIK_X86_DISPATCH)
-  if (level == SimdLevel::Avx512) return {pd::countRunAvx512, pd::scanRunAvx512};
-  if (level == SimdLevel::Avx) return {pd::countRunAvx, pd::scanRunAvx};
+  if (level == SimdLevel::Avx512) return {pd::countRectAvx512, pd::scanRectAvx512, pd::summarizeTilesAvx512};
+  if (level == SimdLevel::Avx) return {pd::countRectAvx, pd::scanRectAvx, pd::summarizeTilesAvx};
 #endif
-  return {pd::countRun<pd::BaselineOps>, pd::scanRun<pd::BaselineOps>};
+  return {pd::countRect<pd::BaselineOps>, pd::scanRect<pd::BaselineOps>, pd::summarizeTiles<pd::BaselineOps>};
 }
 }  // namespace
 
@@ -51,6 +54,9 @@ float floatAbove(double x) {
   if (static_cast<double>(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
   return f;
 }
+
+// The widest camera: DepthTiles::kWidth · kMaxTilesX pixels (the per-band actions live on the stack).
+constexpr int kMaxTilesX = 512;
 
 OutlierRejectionOptions noOutlierRejection() {
   OutlierRejectionOptions o;
@@ -76,54 +82,56 @@ DepthDistanceEvaluator::DepthDistanceEvaluator(const CameraModel& camera, DepthD
     if (!std::isnan(ray_xf_[i]))
       max_ray_ = std::max({max_ray_, std::abs(camera_.raysX()[i]), std::abs(camera_.raysY()[i])});
   }
-  // Per row, the longest run of finite rays when it holds all of them (else an empty run).
-  finite_rays_.assign(h, {0, -1});
-  for (int v = 0; v < h; ++v) {
-    const double* x = camera_.raysX() + static_cast<std::size_t>(v) * w;
-    int a = 0, b = w - 1;
-    while (a < w && std::isnan(x[a])) ++a;
-    while (b >= a && std::isnan(x[b])) --b;
-    bool inside_finite = true;
-    for (int u = a; u <= b; ++u) inside_finite = inside_finite && !std::isnan(x[u]);
-    if (inside_finite) finite_rays_[v] = {a, b};
-  }
-  row_planes_.resize(h);
-  col_planes_.resize(w);
-  for (int v = 0; v < h; ++v) row_planes_[v] = fitRays(camera_, 0, v, 1, 0, w);
-  for (int u = 0; u < w; ++u) col_planes_[u] = fitRays(camera_, u, 0, 0, 1, h);
+  constexpr int kTW = DepthTiles::kWidth, kTH = DepthTiles::kHeight;
+  tiles_x_ = (w + kTW - 1) / kTW;
+  if (tiles_x_ > kMaxTilesX)
+    throw Error("DepthDistanceEvaluator", "camera", "is " + std::to_string(w) + " pixels wide, at most " +
+                                                        std::to_string(kMaxTilesX * kTW) + " are supported");
+  const int tiles_y = (h + kTH - 1) / kTH;
+  cones_.resize(static_cast<std::size_t>(tiles_x_) * tiles_y);
+  tile_rays_finite_.resize(cones_.size());
+  for (int ty = 0; ty < tiles_y; ++ty)
+    for (int tx = 0; tx < tiles_x_; ++tx) {
+      const int u = tx * kTW, v = ty * kTH, cols = std::min(kTW, w - u), rows = std::min(kTH, h - v);
+      const std::size_t t = tileIndex(tx, ty);
+      cones_[t] = fitCone(camera_, u, v, cols, rows);
+      bool finite = true;  // then the kernels need not read the rays to tell valid pixels
+      for (int y = v; y < v + rows; ++y)
+        for (int x = u; x < u + cols; ++x) finite = finite && !std::isnan(camera_.rayX(x, y));
+      tile_rays_finite_[t] = finite;
+    }
 }
 
-// The plane through the centre and the first and last finite rays of the pixel line
-// (u0 + k·du, v0 + k·dv), k < n, and the largest angle of its rays to that plane (plus a
-// margin for rounding). A line with fewer than two finite rays gets dev = 90° (no pruning).
-DepthDistanceEvaluator::RayPlane DepthDistanceEvaluator::fitRays(const CameraModel& cam, int u0, int v0, int du,
-                                                                 int dv, int n) {
-  auto ray = [&](int k) { return Eigen::Vector3d(cam.rayX(u0 + k * du, v0 + k * dv), cam.rayY(u0 + k * du, v0 + k * dv), 1.0); };
-  int first = 0, last = n - 1;
-  while (first < n && std::isnan(ray(first).x())) ++first;
-  while (last > first && std::isnan(ray(last).x())) --last;
-  RayPlane p;
-  p.cos_dev = 0, p.sin_dev = 1;
-  if (last <= first) return p;
-  const Eigen::Vector3d nrm = ray(first).cross(ray(last));
-  if (!(nrm.norm() > 0)) return p;
-  const Eigen::Vector3d un = nrm.normalized();
-  double sin_dev = 0;
-  for (int k = first; k <= last; ++k) {
-    const Eigen::Vector3d r = ray(k);
-    if (!std::isnan(r.x())) sin_dev = std::max(sin_dev, std::abs(un.dot(r)) / r.norm());
-  }
-  sin_dev = std::min(1.0, sin_dev + 1e-9);
-  p.nx = un.x(), p.ny = un.y(), p.nz = un.z();
-  p.sin_dev = sin_dev;
-  p.cos_dev = std::sqrt(1.0 - sin_dev * sin_dev);
-  return p;
+// The cone around the normalized sum of the tile's unit rays, through its widest ray. A tile
+// without a finite ray, or whose rays spread 90° or more, gets no bound.
+DepthDistanceEvaluator::TileCone DepthDistanceEvaluator::fitCone(const CameraModel& cam, int u0, int v0, int cols,
+                                                                 int rows) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int v = v0; v < v0 + rows; ++v)
+    for (int u = u0; u < u0 + cols; ++u)
+      if (!std::isnan(cam.rayX(u, v))) sum += Eigen::Vector3d(cam.rayX(u, v), cam.rayY(u, v), 1.0).normalized();
+  TileCone c;
+  if (!(sum.norm() > 0)) return c;
+  const Eigen::Vector3d a = sum.normalized();
+  double cos_h = 1;
+  for (int v = v0; v < v0 + rows; ++v)
+    for (int u = u0; u < u0 + cols; ++u)
+      if (!std::isnan(cam.rayX(u, v)))
+        cos_h = std::min(cos_h, a.dot(Eigen::Vector3d(cam.rayX(u, v), cam.rayY(u, v), 1.0).normalized()));
+  if (!(cos_h > 1e-6)) return c;
+  c.sin_h = std::min(1.0, std::sqrt(std::max(0.0, 1.0 - cos_h * cos_h)) + 1e-9);
+  c.cos_h = std::sqrt(1.0 - c.sin_h * c.sin_h);
+  c.ax = a.x(), c.ay = a.y(), c.az = a.z();
+  return c;
 }
 
-// |P|·sin(θ − dev) with sin θ = dist(P, plane)/|P|, 0 when θ <= dev.
-double DepthDistanceEvaluator::RayPlane::lowerBound(const Eigen::Vector3d& P, double P2) const {
-  const double a = std::abs(nx * P.x() + ny * P.y() + nz * P.z());
-  const double lb = a * cos_dev - std::sqrt(std::max(0.0, P2 - a * a)) * sin_dev;
+// With c = |P| cos θ and s = |P| sin θ (θ = ∠(P, a)): |P| sin(θ − h) = s cos h − c sin h and
+// |P| cos(θ − h) = c cos h + s sin h (<= 0: the apex is the nearest point of the cone).
+double DepthDistanceEvaluator::TileCone::lowerBound(const Eigen::Vector3d& P, double P2) const {
+  const double c = ax * P.x() + ay * P.y() + az * P.z();
+  const double s = std::sqrt(std::max(0.0, P2 - c * c));
+  if (c * cos_h + s * sin_h <= 0) return std::sqrt(P2);
+  const double lb = s * cos_h - c * sin_h;
   return lb > 0 ? lb : 0.0;
 }
 
@@ -165,13 +173,23 @@ bool DepthDistanceEvaluator::window(const Eigen::Vector3d& P, int& u0, int& u1, 
   return camera_.pixelBounds(x0, x1, y0, y1, u0, u1, v0, v1);
 }
 
-PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Eigen::Isometry3d& X_BC,
-                                               const Eigen::Vector3d& p_B, int camera_index) const {
+void DepthDistanceEvaluator::checkSize(const DepthImage& depth) const {
   if (depth.width != camera_.width() || depth.height != camera_.height() ||
       depth.size() != static_cast<std::size_t>(depth.width) * depth.height)
     throw Error("DepthDistanceEvaluator", "depth image",
                 "is " + std::to_string(depth.width) + "x" + std::to_string(depth.height) + ", the camera is " +
                     std::to_string(camera_.width()) + "x" + std::to_string(camera_.height()));
+}
+
+PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Eigen::Isometry3d& X_BC,
+                                               const Eigen::Vector3d& p_B, int camera_index) const {
+  checkSize(depth);
+  return evaluatePoint(depth, X_BC, p_B, camera_index, nullptr);
+}
+
+PointDistance DepthDistanceEvaluator::evaluatePoint(const DepthImage& depth, const Eigen::Isometry3d& X_BC,
+                                                    const Eigen::Vector3d& p_B, int camera_index,
+                                                    DepthTiles* tiles) const {
   PointDistance out;
   const Eigen::Vector3d P = X_BC.inverse() * p_B;
   out.p_C_point = P;
@@ -207,11 +225,11 @@ PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Ei
 
   const DepthBounds bounds{lo_valid, hi_valid, d_hi, d_lo_raw};
   const DistanceKernels kernels = distanceKernels(simdLevel());
-  // Count-only pass over [ua, ub] of row v.
-  auto count = [&](int v, int ua, int ub) {
-    const std::size_t base = static_cast<std::size_t>(v) * w;
-    const bool all_rays = ua >= finite_rays_[v].first && ub <= finite_rays_[v].second;
-    const RowCounts c = kernels.count(d0 + base, all_rays ? nullptr : ray_xf_.data() + base, bounds, ua, ub);
+  // Count-only pass over [ua, ub] of rows [va, vb]; all_rays: their rays are all finite.
+  auto count = [&](int va, int vb, int ua, int ub, bool all_rays) {
+    const std::size_t base = static_cast<std::size_t>(va) * w;
+    const PixelCounts c =
+        kernels.count(d0 + base, all_rays ? nullptr : ray_xf_.data() + base, w, vb - va + 1, bounds, ua, ub);
     invalid += c.invalid;
     examined += c.examined;
   };
@@ -228,55 +246,123 @@ PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Ei
     }
     best = d2, best_u = u, best_v = v, best_t = t;
   };
-  // Full pass over [ua, ub] of row v, counted as well: squared distances in float
+  // Full pass over [ua, ub] of rows [va, vb], counted as well: squared distances in float
   // (distance_kernel.hpp), the few pixels within slack of the best go through consider().
   struct ConsiderContext {
     decltype(consider)& exact;
     const double& best;
     float slack;
-    int v;
+    int va;
   } ctx{consider, best, slack, 0};
-  auto scan = [&](int v, int ua, int ub) {
-    const std::size_t base = static_cast<std::size_t>(v) * w;
-    ctx.v = v;
-    const ScanRow row{d0 + base,
-                      ray_xf_.data() + base,
-                      ray_yf_.data() + base,
-                      Px,
-                      Py,
-                      Pz,
-                      [](void* c, int u) {
-                        auto& x = *static_cast<ConsiderContext*>(c);
-                        x.exact(u, x.v);
-                        return static_cast<float>(x.best) + x.slack;
-                      },
-                      &ctx};
-    const RowCounts c = kernels.scan(row, bounds, ua, ub, static_cast<float>(best) + slack);
+  auto scan = [&](int va, int vb, int ua, int ub) {
+    const std::size_t base = static_cast<std::size_t>(va) * w;
+    ctx.va = va;
+    const ScanRect rect{d0 + base,
+                        ray_xf_.data() + base,
+                        ray_yf_.data() + base,
+                        static_cast<std::size_t>(w),
+                        vb - va + 1,
+                        Px,
+                        Py,
+                        Pz,
+                        [](void* c, int u, int r) {
+                          auto& x = *static_cast<ConsiderContext*>(c);
+                          x.exact(u, x.va + r);
+                          return static_cast<float>(x.best) + x.slack;
+                        },
+                        &ctx};
+    const PixelCounts c = kernels.scan(rect, bounds, ua, ub, static_cast<float>(best) + slack);
     invalid += c.invalid;
     examined += c.examined;
   };
 
-  // Rows from P's own row outwards, so that the best distance falls early; a row or column
-  // whose rays all pass farther from P than the best is only counted.
-  const int vc = out.point_projects ? std::clamp(static_cast<int>(std::lround(uv.y())), v0, v1) : (v0 + v1) / 2;
-  int ua = u0, ub = u1;
-  auto pruned = [&](const RayPlane& pl) {
-    const double lb = pl.lowerBound(P, P2) * (1.0 - 1e-12) - 1e-12;
+  // What a tile's part of the window needs: nothing more (its counts are added whole), a
+  // count of its pixels, or a scan. A tile is scanned unless a lower bound of its candidates'
+  // distances exceeds the best so far: its cone's, and with a summary, d_min − d_p (a
+  // candidate lies at depth t* >= d_o >= d_min, and r has unit z).
+  constexpr int kTW = DepthTiles::kWidth, kTH = DepthTiles::kHeight;
+  enum Action : std::uint8_t { kDone, kCount, kScan };
+  auto beyondBest = [&](double lb) {
+    lb = lb * (1.0 - 1e-12) - 1e-12;
     return lb > 0 && lb * lb > best;
   };
-  auto row = [&](int v) {
-    if (pruned(row_planes_[v])) return (void)count(v, u0, u1);
-    while (ua <= ub && pruned(col_planes_[ua])) ++ua;
-    while (ub >= ua && pruned(col_planes_[ub])) --ub;
-    if (ua > ub) return (void)count(v, u0, u1);
-    if (ua > u0) count(v, u0, ua - 1);
-    scan(v, ua, ub);
-    if (ub < u1) count(v, ub + 1, u1);
+  // This frame's summaries of the band's tiles [tx0, tx1], each run of missing ones at once.
+  auto summarize = [&](int ty, int tx0, int tx1) {
+    const int tv = ty * kTH, rows = std::min(kTH, h - tv);
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      if (tiles->current(tiles->at(tx, ty))) continue;
+      int last = tx;
+      bool finite = tile_rays_finite_[tileIndex(tx, ty)];
+      while (last < tx1 && !tiles->current(tiles->at(last + 1, ty)))
+        finite = finite && tile_rays_finite_[tileIndex(++last, ty)];
+      const int tu = tx * kTW, cols = std::min((last + 1) * kTW, w) - tu;
+      const std::size_t base = static_cast<std::size_t>(tv) * w + tu;
+      kernels.summarize(d0 + base, finite ? nullptr : ray_xf_.data() + base, w, cols, rows, bounds, &tiles->at(tx, ty));
+      for (int k = tx; k <= last; ++k) tiles->markCurrent(tiles->at(k, ty));
+      tx = last + 1;  // current already (or past tx1)
+    }
   };
-  row(vc);
-  for (int k = 1; vc + k <= v1 || vc - k >= v0; ++k) {
-    if (vc + k <= v1) row(vc + k);
-    if (vc - k >= v0) row(vc - k);
+  // A tile's part [ua, ub] × [va, vb] of the window; counts added whole go to (inv, exam).
+  auto classify = [&](int tx, int ty, int ua, int ub, int va, int vb, int& inv, int& exam) -> Action {
+    const std::size_t t = tileIndex(tx, ty);
+    if (!tiles) return beyondBest(cones_[t].lowerBound(P, P2)) ? kCount : kScan;
+    const DepthTiles::Summary& sum = tiles->at(tx, ty);
+    const int n = (ub - ua + 1) * (vb - va + 1);
+    if (sum.valid == 0) {
+      inv += n;
+      return kDone;
+    }
+    const bool none_in = sum.d_min > d_hi || sum.d_max < d_lo_raw;
+    if (!none_in && !beyondBest(static_cast<double>(sum.d_min) - dp) && !beyondBest(cones_[t].lowerBound(P, P2)))
+      return kScan;
+    // Counted whole when the tile's part has known counts: all its pixels valid, or the
+    // whole tile in the window; and none or all of its valid pixels in the depth window.
+    const int tile_px = std::min(kTW, w - tx * kTW) * std::min(kTH, h - ty * kTH);
+    const bool all_valid = sum.valid == tile_px, whole = n == tile_px;
+    const bool all_in = sum.d_min >= d_lo_raw && sum.d_max <= d_hi;
+    if (!(all_valid || whole) || !(none_in || all_in)) return kCount;
+    inv += all_valid ? 0 : tile_px - sum.valid;
+    exam += none_in ? 0 : (all_valid ? n : sum.valid);
+    return kDone;
+  };
+  // One band of tile rows, [va, vb] of the window: its tiles' actions, merged into runs of
+  // adjacent tiles with the same action, each run counted or scanned at once.
+  struct Run {
+    int ua, ub;
+    Action action;
+    bool all_rays;  // every ray of its tiles is finite
+  };
+  std::array<Run, kMaxTilesX> runs;
+  const int tx0 = u0 / kTW, tx1 = u1 / kTW;
+  auto band = [&](int ty) {
+    const int va = std::max(v0, ty * kTH), vb = std::min(v1, ty * kTH + kTH - 1);
+    if (tiles) summarize(ty, tx0, tx1);
+    int n_runs = 0, inv = 0, exam = 0;
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      const int ua = std::max(u0, tx * kTW), ub = std::min(u1, tx * kTW + kTW - 1);
+      const Action a = classify(tx, ty, ua, ub, va, vb, inv, exam);
+      if (a == kDone) continue;
+      const bool all_rays = tile_rays_finite_[tileIndex(tx, ty)];
+      if (n_runs > 0 && runs[n_runs - 1].action == a && runs[n_runs - 1].ub + 1 == ua) {
+        runs[n_runs - 1].ub = ub;
+        runs[n_runs - 1].all_rays = runs[n_runs - 1].all_rays && all_rays;
+      } else {
+        runs[n_runs++] = {ua, ub, a, all_rays};
+      }
+    }
+    invalid += inv, examined += exam;
+    for (int k = 0; k < n_runs; ++k) {
+      if (runs[k].action == kScan) scan(va, vb, runs[k].ua, runs[k].ub);
+      else count(va, vb, runs[k].ua, runs[k].ub, runs[k].all_rays);
+    }
+  };
+  // Bands from P's own band outwards, so that the best distance falls early.
+  const int vc = out.point_projects ? std::clamp(static_cast<int>(std::lround(uv.y())), v0, v1) : (v0 + v1) / 2;
+  const int ty0 = v0 / kTH, ty1 = v1 / kTH, tyc = vc / kTH;
+  band(tyc);
+  for (int k = 1; tyc + k <= ty1 || tyc - k >= ty0; ++k) {
+    if (tyc + k <= ty1) band(tyc + k);
+    if (tyc - k >= ty0) band(tyc - k);
   }
   out.pixels_in_window = (u1 - u0 + 1) * (v1 - v0 + 1);
   out.pixels_invalid = invalid;
@@ -297,17 +383,30 @@ PointDistance DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Ei
 
 void DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Eigen::Isometry3d& X_BC,
                                       std::span<const Eigen::Vector3d> p_B, std::span<PointDistance> out,
-                                      int camera_index) const {
+                                      int camera_index, DepthTiles* tiles) const {
   if (out.size() != p_B.size()) throw Error("DepthDistanceEvaluator", "out", "size differs from the points'");
-  for (std::size_t i = 0; i < p_B.size(); ++i) out[i] = evaluate(depth, X_BC, p_B[i], camera_index);
+  checkSize(depth);
+  beginTiles(tiles);
+  for (std::size_t i = 0; i < p_B.size(); ++i) out[i] = evaluatePoint(depth, X_BC, p_B[i], camera_index, tiles);
 }
 
 void DepthDistanceEvaluator::evaluate(const DepthImage& depth, const Eigen::Isometry3d& X_BC,
                                       const Kinematics& kin, std::span<const ControlPoint> points,
-                                      std::span<PointDistance> out, int camera_index) const {
+                                      std::span<PointDistance> out, int camera_index, DepthTiles* tiles) const {
   if (out.size() != points.size()) throw Error("DepthDistanceEvaluator", "out", "size differs from the points'");
+  checkSize(depth);
+  beginTiles(tiles);
   for (std::size_t i = 0; i < points.size(); ++i)
-    out[i] = evaluate(depth, X_BC, kin.X_B_link(points[i].link_index) * points[i].p_link, camera_index);
+    out[i] = evaluatePoint(depth, X_BC, kin.X_B_link(points[i].link_index) * points[i].p_link, camera_index, tiles);
+}
+
+void DepthDistanceEvaluator::beginTiles(DepthTiles* tiles) const {
+  if (!tiles) return;
+  if (tiles->imageWidth() != camera_.width() || tiles->imageHeight() != camera_.height())
+    throw Error("DepthDistanceEvaluator", "tiles",
+                "are sized for " + std::to_string(tiles->imageWidth()) + "x" + std::to_string(tiles->imageHeight()) +
+                    ", the camera is " + std::to_string(camera_.width()) + "x" + std::to_string(camera_.height()));
+  tiles->beginFrame();
 }
 
 void fuseMinimum(std::span<const PointDistance> cam, std::span<PointDistance> fused) {

@@ -27,6 +27,18 @@ struct AvxOps {
   static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
   static V div(V a, V b) { return _mm256_div_ps(a, b); }
   static V max(V a, V b) { return _mm256_max_ps(a, b); }
+  static V min(V a, V b) { return _mm256_min_ps(a, b); }
+  static V select(M m, V a, V b) { return _mm256_or_ps(_mm256_and_ps(m, a), _mm256_andnot_ps(m, b)); }
+  static float hmin(V v) {
+    __m128 h = _mm_min_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+    h = _mm_min_ps(h, _mm_shuffle_ps(h, h, 0x4E));
+    return _mm_cvtss_f32(_mm_min_ps(h, _mm_shuffle_ps(h, h, 0xB1)));
+  }
+  static float hmax(V v) {
+    __m128 h = _mm_max_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+    h = _mm_max_ps(h, _mm_shuffle_ps(h, h, 0x4E));
+    return _mm_cvtss_f32(_mm_max_ps(h, _mm_shuffle_ps(h, h, 0xB1)));
+  }
   static M gt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OS); }
   static M ge(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GE_OS); }
   static M le(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LE_OS); }
@@ -56,11 +68,16 @@ struct AvxOps {
 };
 }  // namespace
 
-RowCounts countRunAvx(const float* d, const float* x, const DepthBounds& b, int ua, int ub) {
-  return countRun<AvxOps>(d, x, b, ua, ub);
+PixelCounts countRectAvx(const float* d, const float* x, std::size_t stride, int rows, const DepthBounds& b, int ua,
+                         int ub) {
+  return countRect<AvxOps>(d, x, stride, rows, b, ua, ub);
 }
-RowCounts scanRunAvx(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr) {
-  return scanRun<AvxOps>(row, b, ua, ub, thr);
+PixelCounts scanRectAvx(const ScanRect& rect, const DepthBounds& b, int ua, int ub, float thr) {
+  return scanRect<AvxOps>(rect, b, ua, ub, thr);
+}
+void summarizeTilesAvx(const float* d, const float* x, std::size_t stride, int cols, int rows, const DepthBounds& b,
+                    DepthTiles::Summary* out) {
+  summarizeTiles<AvxOps>(d, x, stride, cols, rows, b, out);
 }
 
 int filterRunAvx(const float* in, const float* virt, float* out, std::uint8_t* mask, float t, int ua, int ub) {

@@ -24,6 +24,10 @@ struct Avx512Ops {
   static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
   static V div(V a, V b) { return _mm512_div_ps(a, b); }
   static V max(V a, V b) { return _mm512_max_ps(a, b); }
+  static V min(V a, V b) { return _mm512_min_ps(a, b); }
+  static V select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
+  static float hmin(V v) { return _mm512_reduce_min_ps(v); }
+  static float hmax(V v) { return _mm512_reduce_max_ps(v); }
   static M gt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OS); }
   static M ge(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OS); }
   static M le(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OS); }
@@ -53,11 +57,16 @@ struct Avx512Ops {
 };
 }  // namespace
 
-RowCounts countRunAvx512(const float* d, const float* x, const DepthBounds& b, int ua, int ub) {
-  return countRun<Avx512Ops>(d, x, b, ua, ub);
+PixelCounts countRectAvx512(const float* d, const float* x, std::size_t stride, int rows, const DepthBounds& b, int ua,
+                         int ub) {
+  return countRect<Avx512Ops>(d, x, stride, rows, b, ua, ub);
 }
-RowCounts scanRunAvx512(const ScanRow& row, const DepthBounds& b, int ua, int ub, float thr) {
-  return scanRun<Avx512Ops>(row, b, ua, ub, thr);
+PixelCounts scanRectAvx512(const ScanRect& rect, const DepthBounds& b, int ua, int ub, float thr) {
+  return scanRect<Avx512Ops>(rect, b, ua, ub, thr);
+}
+void summarizeTilesAvx512(const float* d, const float* x, std::size_t stride, int cols, int rows, const DepthBounds& b,
+                    DepthTiles::Summary* out) {
+  summarizeTiles<Avx512Ops>(d, x, stride, cols, rows, b, out);
 }
 
 int filterRunAvx512(const float* in, const float* virt, float* out, std::uint8_t* mask, float t, int ua, int ub) {

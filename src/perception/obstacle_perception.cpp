@@ -12,6 +12,7 @@ ObstaclePerception::ObstaclePerception(RobotModelPtr model, const CameraModel& c
     : kin_(model), X_BC_(X_BC), points_(std::move(points)), filter_(model, camera, X_BC, options.filter),
       evaluator_(camera, options.distance, options.outliers), camera_index_(camera_index),
       filtered_(camera.width(), camera.height(), 0.0f), mask_(camera.width(), camera.height(), 0),
+      tiles_(camera.width(), camera.height()),
       results_(points_.size()) {
   for (const ControlPoint& p : points_)
     if (p.link_index < 0 || p.link_index >= model->numLinks())
@@ -39,7 +40,7 @@ std::span<const PointDistance> ObstaclePerception::processWith(const Kinematics&
   const auto t0 = Clock::now();
   filter_.filter(kin, depth, filtered_, &mask_);
   const auto t1 = Clock::now();
-  evaluator_.evaluate(filtered_, X_BC_, kin, points_, results_, camera_index_);
+  evaluator_.evaluate(filtered_, X_BC_, kin, points_, results_, camera_index_, &tiles_);
   const auto t2 = Clock::now();
   filter_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
   distance_ms_ = std::chrono::duration<double, std::milli>(t2 - t1).count();

@@ -541,12 +541,17 @@ void DepthRenderer::rasterize(const Primitive& p, int v_begin, int v_end) {
       if (c.axis.dot(p.ball_dir[k]) >= c.cos_a * p.ball_cos[k] - c.sin_a * p.ball_sin[k] - 1e-12) return true;
     return false;
   };
-  for (int ty = vb / kTile; ty * kTile < ve; ++ty)
+  // Each run of adjacent drawn tiles of a tile row at once (fewer kernel calls).
+  for (int ty = vb / kTile; ty * kTile < ve; ++ty) {
+    const int va = std::max(vb, ty * kTile), vend = std::min(ve, ty * kTile + kTile);
     for (int tx = r.u0 / kTile; tx * kTile <= r.u1; ++tx) {
       if (!tileHits(tiles_[static_cast<std::size_t>(ty) * tiles_x_ + tx])) continue;
-      pixels(std::max(r.u0, tx * kTile), std::min(r.u1, tx * kTile + kTile - 1), std::max(vb, ty * kTile),
-             std::min(ve, ty * kTile + kTile));
+      int last = tx;
+      while ((last + 1) * kTile <= r.u1 && tileHits(tiles_[static_cast<std::size_t>(ty) * tiles_x_ + last + 1])) ++last;
+      pixels(std::max(r.u0, tx * kTile), std::min(r.u1, last * kTile + kTile - 1), va, vend);
+      tx = last + 1;  // not drawn (or past the rectangle)
     }
+  }
 }
 
 void DepthRenderer::finish() {

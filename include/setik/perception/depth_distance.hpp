@@ -35,19 +35,24 @@
 //    up by a measured surface (d_o < d_p) casts its shadow over P: distance ≈ 0.
 // Speed (the result is that of the plain double-precision scan): a float pass over the window
 // (4, 8 or 16 pixels at a time: SSE2, AVX, AVX-512, setik/simd.hpp) finds the few pixels that
-// may be within its rounding-error bound of the best so far, which are then evaluated in double; rows are visited from P's row
-// outwards, and rows and columns whose rays all pass farther from P than the best so far are
-// only counted. No heap allocation in evaluate().
+// may be within its rounding-error bound of the best so far, which are then evaluated in
+// double. The window is visited in bands of DepthTiles::kHeight rows from P's band outwards,
+// tile by tile (DepthTiles::kWidth columns): a tile whose rays all pass farther from P than
+// the best so far is only counted. Given a DepthTiles (the many-point overloads), a tile is also
+// summarized once per frame (valid pixels, smallest and largest depth), so that tiles are
+// counted whole, and tiles whose depths put every candidate farther than the best (or outside
+// the depth window) are not scanned. No heap allocation in evaluate().
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <limits>
 #include <span>
-#include <utility>
 #include <vector>
 
 #include "setik/control_point.hpp"
 #include "setik/kinematics.hpp"
 #include "setik/perception/camera.hpp"
+#include "setik/perception/depth_tiles.hpp"
 #include "setik/perception/outlier_rejection.hpp"
 #include "setik/render/image.hpp"
 
@@ -85,7 +90,8 @@ struct PointDistance {
 
 class DepthDistanceEvaluator {
  public:
-  // Keeps its own copy of the camera model. Without `outliers`, every valid pixel counts.
+  // Keeps its own copy of the camera model (at most 8192 pixels wide, else setik::Error).
+  // Without `outliers`, every valid pixel counts.
   explicit DepthDistanceEvaluator(const CameraModel& camera, DepthDistanceOptions options = {});
   // With outlier rejection (when outliers.enabled): the result is that of the image with
   // every unsupported pixel removed.
@@ -95,12 +101,15 @@ class DepthDistanceEvaluator {
   // Throws setik::Error if the depth image's size differs from the camera's.
   PointDistance evaluate(const DepthImage& depth, const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& p_B,
                          int camera_index = 0) const;
-  // Many points; out.size() must equal p_B.size().
+  // Many points; out.size() must equal p_B.size(). With `tiles` (sized for the camera; its
+  // previous content is discarded) the points share one summary of the image: the same results,
+  // faster when the windows cover much of the image.
   void evaluate(const DepthImage& depth, const Eigen::Isometry3d& X_BC, std::span<const Eigen::Vector3d> p_B,
-                std::span<PointDistance> out, int camera_index = 0) const;
+                std::span<PointDistance> out, int camera_index = 0, DepthTiles* tiles = nullptr) const;
   // Control points of a robot whose kinematics are up to date.
   void evaluate(const DepthImage& depth, const Eigen::Isometry3d& X_BC, const Kinematics& kinematics,
-                std::span<const ControlPoint> points, std::span<PointDistance> out, int camera_index = 0) const;
+                std::span<const ControlPoint> points, std::span<PointDistance> out, int camera_index = 0,
+                DepthTiles* tiles = nullptr) const;
 
   const CameraModel& camera() const { return camera_; }
   const DepthDistanceOptions& options() const { return options_; }
@@ -111,14 +120,18 @@ class DepthDistanceEvaluator {
   bool window(const Eigen::Vector3d& p_C, int& u0, int& u1, int& v0, int& v1) const;
 
  private:
-  // A plane through the camera centre with unit normal n that every ray of one pixel row (or
-  // column) makes an angle <= dev with: the distance from P to any of those rays' lines is
-  // >= |P|·sin(angle(P, plane) − dev), which prunes whole rows and columns of the window.
-  struct RayPlane {
-    double nx = 0, ny = 0, nz = 0, cos_dev = 1, sin_dev = 0;
+  // A cone around the unit axis a that holds every ray of one tile (half-angle h, with a margin
+  // for rounding): the distance from P to any point of those rays is >= dist(P, cone), which
+  // is |P|·sin(∠(P, a) − h), |P| beyond 90° and 0 inside. a = 0: no bound (lowerBound() = 0).
+  struct TileCone {
+    double ax = 0, ay = 0, az = 0, cos_h = 0, sin_h = 1;
     double lowerBound(const Eigen::Vector3d& P, double P2) const;
   };
-  static RayPlane fitRays(const CameraModel& camera, int u0, int v0, int du, int dv, int n);
+  static TileCone fitCone(const CameraModel& camera, int u0, int v0, int cols, int rows);
+  void checkSize(const DepthImage& depth) const;
+  void beginTiles(DepthTiles* tiles) const;  // checks the size, forgets the last frame
+  PointDistance evaluatePoint(const DepthImage& depth, const Eigen::Isometry3d& X_BC, const Eigen::Vector3d& p_B,
+                              int camera_index, DepthTiles* tiles) const;
   // Squared distance from P to the hidden half-line of pixel i at depth d (double, exact rule).
   double candidate(std::size_t i, double d, const Eigen::Vector3d& P, double& t) const;
 
@@ -127,10 +140,10 @@ class DepthDistanceEvaluator {
   OutlierRejection outliers_;
   std::vector<float> ray_xf_, ray_yf_;  // the camera's rays in float, for the pruning pass
   double max_ray_ = 1.0;                 // max(1, |x|, |y|) over the rays (float error bound)
-  // Per row, [first, second] holds only finite rays and every finite ray of the row (no ray
-  // needs reading to tell a pixel's validity there); empty when the row's finite rays are split.
-  std::vector<std::pair<int, int>> finite_rays_;
-  std::vector<RayPlane> row_planes_, col_planes_;
+  int tiles_x_ = 0;
+  std::size_t tileIndex(int tx, int ty) const { return static_cast<std::size_t>(ty) * tiles_x_ + tx; }
+  std::vector<TileCone> cones_;               // per tile, row-major
+  std::vector<std::uint8_t> tile_rays_finite_;  // per tile: 1 when all its rays are finite
 };
 
 // Several cameras: keep, per point, the nearer of `camera_result` and `fused` (found beats

@@ -63,6 +63,7 @@ class ObstaclePerception {
   int camera_index_;
   DepthImage filtered_;
   MaskImage mask_;
+  DepthTiles tiles_;  // the distances' per-frame summary of filtered_
   std::vector<PointDistance> results_;
   double filter_ms_ = 0, distance_ms_ = 0;
 };
