@@ -218,6 +218,7 @@ TEST(DepthPng, RoundTripShiftAndInvalidPixels) {
 TEST(DepthPng, BadFiles) {
   const fs::path d = tmpDir();
   EXPECT_ERROR_HAS(loadDepthPng((d / "none.png").string()), "none.png", "cannot open");
+  EXPECT_ERROR_HAS(loadDepthPng(d.string()), "is a directory", "depth image expected");
   // Truncated: a valid 16-bit PNG cut in half.
   cv::Mat m(100, 120, CV_16UC1);
   cv::randu(m, 0, 4000);

@@ -199,6 +199,14 @@ TEST(ScenarioLoader, MissingReferencedFiles) {
   EXPECT_THAT(errorOf(dir, replace(minimal(), "  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}",
                                    "  - {extrinsics: x_bc.yaml}")),
               HasSubstr("cameras[0].extrinsics: file not found"));
+  // A name that resolves to a directory (an empty one resolves to the scenario's own).
+  EXPECT_THAT(errorOf(dir, replace(minimal(), kSource + "/robots/j2s7s300.urdf", "\"\"")),
+              HasSubstr("robot.urdf: not a regular file: " + dir.path().lexically_normal().string()));
+  EXPECT_THAT(errorOf(dir, replace(minimal(), kSource + "/robots/j2s7s300.urdf", kSource + "/robots")),
+              HasSubstr("robot.urdf: not a regular file"));
+  EXPECT_THAT(errorOf(dir, replace(minimal(), "  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}",
+                                   "  - {extrinsics: ., intrinsics: {width: 64, height: 48}}")),
+              HasSubstr("cameras[0].extrinsics: not a regular file"));
 }
 
 TEST(ScenarioLoader, CameraInfoAndExtrinsicsFilesRelativeToTheScenario) {

@@ -159,7 +159,7 @@ void runMergeCommand(const MergeArgs& args) {
     if (!fs::exists(p)) throw Error(p, "", "no such directory or file (give a shard's --out directory)");
     const fs::path file = fs::is_directory(p) ? fs::path(p) / "sweep.json" : fs::path(p);
     std::ifstream f(file);
-    if (!f) throw Error(file.string(), "", "cannot be read (not a sweep output directory?)");
+    if (!fs::is_regular_file(file) || !f) throw Error(file.string(), "", "cannot be read (not a sweep output directory?)");
     const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     parts.push_back(sim::sweepResultFromJson(text, file.string()));
     sources.push_back(file.string());

@@ -1,6 +1,7 @@
 #include "image_file.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -9,6 +10,8 @@
 namespace setik::detail {
 
 std::vector<unsigned char> readImageFile(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path, "", "is a directory (" + what + " expected)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, "", "cannot open " + what);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

@@ -87,6 +87,15 @@ struct Ctx {
     if (path.is_relative()) path = base_dir / path;
     return path.lexically_normal().string();
   }
+  // The file named by r's `key`, resolved; it must exist and be a regular file (an empty name
+  // resolves to the scenario's directory).
+  std::string existingFile(YamlReader& r, const std::string& key) const {
+    const std::string p = resolve(r.string(key));
+    std::error_code ec;
+    if (!fs::exists(p, ec)) r.fail(key, "file not found: " + p);
+    if (!fs::is_regular_file(p, ec)) r.fail(key, "not a regular file: " + p);
+    return p;
+  }
 };
 
 // Initial joint positions against the joint limits: a revolute joint beyond ±2π and outside its
@@ -201,8 +210,7 @@ SimulatedCameraConfig readCamera(const Ctx& ctx, YamlReader r) {
   cam.name = r.string("name", cam.name);
   if (r.has("camera_info") && r.has("intrinsics")) r.fail("intrinsics", "give either camera_info or intrinsics, not both");
   if (r.has("camera_info")) {
-    const std::string info = ctx.resolve(r.string("camera_info"));
-    if (!fs::exists(info)) r.fail("camera_info", "file not found: " + info);
+    const std::string info = ctx.existingFile(r, "camera_info");
     readCameraInfo(info, cam);
   } else if (r.has("intrinsics")) {
     YamlReader in = r.child("intrinsics");
@@ -219,8 +227,7 @@ SimulatedCameraConfig readCamera(const Ctx& ctx, YamlReader r) {
   if (r.has("pose")) {
     cam.X_BC = readCameraPose(r.child("pose"));
   } else {
-    const std::string ext = ctx.resolve(r.string("extrinsics"));
-    if (!fs::exists(ext)) r.fail("extrinsics", "file not found: " + ext);
+    const std::string ext = ctx.existingFile(r, "extrinsics");
     cam.X_BC = loadExtrinsics(ext).X_parent_child;
   }
   cam.rate_hz = r.number("rate_hz", cam.rate_hz);
@@ -432,8 +439,7 @@ Scenario readScenario(const YAML::Node& doc, Ctx ctx) {
   }
 
   YamlReader robot = r.child("robot");
-  s.urdf_path = ctx.resolve(robot.string("urdf"));
-  if (!fs::exists(s.urdf_path)) robot.fail("urdf", "file not found: " + s.urdf_path);
+  s.urdf_path = ctx.existingFile(robot, "urdf");
   s.digest = scenarioDigest(doc, s.urdf_path);
   UrdfLoadOptions urdf_options;
   if (robot.has("package_path")) {
