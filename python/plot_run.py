@@ -68,7 +68,7 @@ def load(run_dir):
 
 
 TEXT_COLUMNS = {"status", "safety_state", "safety_reasons", "safety_pushed_task"}
-SAFETY_STATES = ["normal", "stopping", "holding", "resuming", "refused"]
+SAFETY_STATES = ["normal", "stopping", "holding", "resuming", "refused", "waiting"]
 
 
 def finite(x):

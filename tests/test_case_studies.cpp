@@ -118,8 +118,13 @@ void case1_RunsAndWritesEveryOutput(const RunOutput* run_) {
                         "supervisor.png"})
     EXPECT_TRUE(fs::is_regular_file(run_->dir / f)) << f;
   // Codes as names: every step's status and supervisor state is one of the documented names.
-  for (const auto& v : run_->text.at("status")) EXPECT_EQ(v, "ok");
-  const std::set<std::string> states = {"normal", "stopping", "holding", "resuming", "refused"};
+  // (perception_stale while waiting at rest for the camera's first frame)
+  const auto& status = run_->text.at("status");
+  const auto& state = run_->text.at("safety_state");
+  ASSERT_EQ(status.size(), state.size());
+  for (std::size_t k = 0; k < status.size(); ++k)
+    EXPECT_EQ(status[k], state[k] == "waiting" ? "perception_stale" : "ok") << "step " << k;
+  const std::set<std::string> states = {"normal", "stopping", "holding", "resuming", "refused", "waiting"};
   for (const auto& v : run_->text.at("safety_state")) EXPECT_TRUE(states.count(v)) << v;
   const json& s = run_->summary;
   for (const char* k : {"scenario", "duration_s", "control_rate_hz", "perception_rate_hz", "control_points", "joints",

@@ -194,6 +194,27 @@ TEST(FaultInjection, WithoutFaultsTheArmNeverStops) {
   EXPECT_GT(r.peakSpeed(static_cast<std::size_t>(kFaultStart * 100)), 0.1);  // moving at the fault time
 }
 
+TEST(FaultInjection, TheArmWaitsAtRestForTheFirstFrame) {
+  // The camera's first frame is captured at t = 0 and delivered after its latency: until then
+  // no control step may move the arm, and the wait is no stop.
+  for (double latency : {0.05, 0.06}) {  // a timeout of 0.1 s allows latency + 1/30 s < 0.1 s
+    const Result r = runCase1([&](Scenario& sc) { sc.cameras[0].latency_s = latency; }, 1.0);
+    expectSafe(r);
+    const double first_s = std::ceil(latency / 0.01 - 1e-9) * 0.01;  // the first step at or after delivery
+    std::size_t k = 0;
+    for (; k < r.log.numRows() && r.at(k, "t_s") < first_s - 1e-9; ++k) {
+      EXPECT_EQ(r.peakSpeed(k), 0.0) << "t = " << r.at(k, "t_s");
+      for (int j = 0; j < r.scenario.model->dof(); ++j)
+        EXPECT_EQ(r.at(k, "q_" + r.scenario.model->joint(j).name), r.scenario.q0[j]) << "t = " << r.at(k, "t_s");
+    }
+    ASSERT_LT(k, r.log.numRows());
+    EXPECT_GT(r.peakSpeed(k), 0.0) << "the arm starts with the first frame, t = " << r.at(k, "t_s");
+    EXPECT_NEAR(r.summary.safety.start_wait_s, first_s, 1e-9) << latency;
+    EXPECT_EQ(r.summary.safety.stops, 0);
+    EXPECT_EQ(r.summary.safety.stale_steps, 0);
+  }
+}
+
 TEST(FaultInjection, DroppedFramesStopHoldAndResume) {
   const Result r = runCase1([](Scenario& sc) { sc.faults.drop_windows = {{kFaultStart, kFaultEnd}}; });
   expectSafe(r);
@@ -261,6 +282,8 @@ TEST(FaultInjection, JointStateGlitchesAreRefusedNotPropagated) {
       EXPECT_EQ(status, int(Status::Ok));  // the next true state is accepted
       EXPECT_EQ(static_cast<int>(r.at(k, "safety_state")), int(SafetyState::Resuming));
       EXPECT_LE(r.peakSpeed(k), r.scenario.safety.supervisor.max_acceleration_rad_s2 * 0.01 + 1e-9);
+    } else if (t < captureToUse(r) - 1e-9) {  // before the first frame
+      EXPECT_EQ(static_cast<int>(r.at(k, "safety_state")), int(SafetyState::Waiting)) << "t = " << t;
     } else {
       EXPECT_EQ(status, int(Status::Ok)) << "t = " << t;
     }

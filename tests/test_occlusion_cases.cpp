@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <string>
 
 #include "setik/error.hpp"
@@ -118,19 +119,18 @@ TEST(OcclusionCases, OutOfViewHoldsTheArmWhenTheLoaderIsBypassed) {
   sc.duration_s = 3.0;
   sc.perception.occlusion.enabled = true;
   sc.cameras[0].X_BC = lookAt(Eigen::Vector3d(2, 0, 1), Eigen::Vector3d(4, 0, 1), Eigen::Vector3d::UnitZ());
-  // No capture latency, so that the first frame is there at t = 0. Before a camera's first
-  // frame arrives nothing holds the arm yet (with the Kinect's 50 ms latency a joint moves
-  // about 0.002 rad until then): a limit of the start-up, not of out-of-view space, which this tests.
-  sc.cameras[0].latency_s = 0.0;
   RunOptions o;
   o.record_closest_frame = false;
   SimulationRun run(sc, o);
   const RunSummary& s = run.run();
   EXPECT_GT(s.safety.stops, 0);
   EXPECT_NEAR((run.q() - sc.q0).cwiseAbs().maxCoeff(), 0.0, 1e-9);  // never moved
+  // Waiting at rest until the first frame (the camera's latency), unknown at every step after.
+  EXPECT_NEAR(s.safety.start_wait_s, sc.cameras[0].latency_s, 1e-9);
+  const long waiting_steps = std::lround(s.safety.start_wait_s * sc.control_rate_hz);
   for (const auto& c : s.coverage.points) {
     EXPECT_DOUBLE_EQ(c.max_unseen_fraction, 1.0) << c.name;
-    EXPECT_EQ(c.unknown_steps, c.steps) << c.name;
+    EXPECT_EQ(c.unknown_steps, c.steps - waiting_steps) << c.name;
   }
 }
 

@@ -106,11 +106,12 @@ TEST(RunLog, CodeColumnsAreWrittenAsNamesOthersAsNumbers) {
   ASSERT_EQ(rows.size(), r.log.numRows() + 1);
   const auto& header = rows[0];
   auto col = [&](const std::string& n) { return static_cast<std::size_t>(std::find(header.begin(), header.end(), n) - header.begin()); };
-  const std::set<std::string> states = {"normal", "stopping", "holding", "resuming", "refused"};
+  const std::set<std::string> states = {"normal", "stopping", "holding", "resuming", "refused", "waiting"};
   for (std::size_t i = 1; i < rows.size(); ++i) {
-    EXPECT_EQ(rows[i][col("status")], "ok");
+    const bool waiting = rows[i][col("safety_state")] == "waiting";  // for the camera's first frame
+    EXPECT_EQ(rows[i][col("status")], waiting ? "perception_stale" : "ok");
     EXPECT_TRUE(states.count(rows[i][col("safety_state")])) << rows[i][col("safety_state")];
-    EXPECT_EQ(rows[i][col("safety_reasons")], "none");
+    EXPECT_EQ(rows[i][col("safety_reasons")], waiting ? "perception_stale" : "none");
     EXPECT_EQ(rows[i][col("safety_pushed_task")], "none");
     EXPECT_NO_THROW(std::stod(rows[i][col("t_s")]));
     EXPECT_NEAR(std::stod(rows[i][col("t_s")]), 0.01 * static_cast<double>(i - 1), 1e-9);

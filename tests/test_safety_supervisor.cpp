@@ -168,6 +168,65 @@ TEST(SafetySupervisor, FramesOlderThanTheTimeoutAreStale) {
   EXPECT_EQ(r.safety.update(r.ctrl, r.in, r.out), Status::PerceptionStale);
 }
 
+TEST(SafetySupervisor, BeforeTheFirstObstacleDataTheArmWaitsThenStartsAsAtTimeZero) {
+  constexpr double kNever = -std::numeric_limits<double>::infinity();
+  for (int resets = 0; resets < 2; ++resets) {
+    Rig r;
+    for (auto& o : r.in.obstacles) o.stamp_s = kNever;  // no camera's first frame yet
+    const Eigen::VectorXd q0 = r.q;
+    for (int k = 0; k < 5; ++k) {
+      EXPECT_EQ(r.step(false), Status::PerceptionStale);
+      EXPECT_EQ(r.out.safety.state, SafetyState::Waiting);
+      EXPECT_EQ(r.out.safety.reasons, safety_reason::kPerceptionStale);
+      EXPECT_EQ(r.out.qdot.norm(), 0.0);
+    }
+    EXPECT_EQ(r.q, q0);
+    // The first frame: the bare controller's command from the same state, unscaled (no resume
+    // ramp: the arm has not moved yet, as at t = 0).
+    EXPECT_EQ(r.step(), Status::Ok);
+    EXPECT_EQ(r.out.safety.state, SafetyState::Normal);
+    EXPECT_GT(r.out.qdot.lpNorm<Eigen::Infinity>(), r.cfg.max_acceleration_rad_s2 * kDt);  // above the ramp's first step
+    EXPECT_EQ(r.out.qdot, r.ref_out.qdot);
+    // After the first motion, data that stops again is a stale fault, not a wait, and the
+    // arm comes back on the resume ramp.
+    for (int k = 0; k < 10; ++k) r.step();
+    r.t += 0.2;
+    EXPECT_EQ(r.step(false), Status::PerceptionStale);
+    EXPECT_TRUE(r.out.safety.state == SafetyState::Stopping || r.out.safety.state == SafetyState::Holding);
+    if (resets == 1) {  // reset() (re-homed arm): waiting again until data arrives
+      r.safety.reset();
+      r.q = q0;
+      for (auto& o : r.in.obstacles) o.stamp_s = kNever;
+      EXPECT_EQ(r.step(false), Status::PerceptionStale);
+      EXPECT_EQ(r.out.safety.state, SafetyState::Waiting);
+      EXPECT_EQ(r.step(), Status::Ok);
+      EXPECT_EQ(r.out.qdot, r.ref_out.qdot);
+    } else {
+      for (int k = 0; k < 300 && r.out.qdot.norm() > 0; ++k) r.step(false);
+      EXPECT_EQ(r.step(), Status::Ok);
+      EXPECT_EQ(r.out.safety.state, SafetyState::Resuming);
+      EXPECT_LE(r.out.qdot.lpNorm<Eigen::Infinity>(), r.cfg.max_acceleration_rad_s2 * kDt + 1e-9);
+    }
+  }
+}
+
+TEST(SafetySupervisor, OldDataOrAnotherFaultAtTheStartIsNoWait) {
+  {  // frames arrive but are older than the timeout: a stale camera, not a start-up wait
+    Rig r;
+    for (auto& o : r.in.obstacles) o.stamp_s = -1.0;
+    EXPECT_EQ(r.step(false), Status::PerceptionStale);
+    EXPECT_EQ(r.out.safety.state, SafetyState::Holding);
+  }
+  {  // an operator stop while waiting
+    Rig r;
+    for (auto& o : r.in.obstacles) o.stamp_s = -std::numeric_limits<double>::infinity();
+    r.safety.requestStop(true);
+    EXPECT_EQ(r.step(false), Status::PerceptionStale);
+    EXPECT_EQ(r.out.safety.state, SafetyState::Holding);
+    EXPECT_TRUE(r.out.safety.reasons & safety_reason::kStopRequested);
+  }
+}
+
 TEST(SafetySupervisor, UnknownSurroundingsOfAControlPointStopTheArm) {
   Rig r;
   for (int k = 0; k < 50; ++k) ASSERT_EQ(r.step(), Status::Ok);

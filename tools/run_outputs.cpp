@@ -67,6 +67,7 @@ void printSupervisorReport(const sim::SafetySummary& s) {
     std::printf("  supervisor: %d stop%s (first at %.2f s), %.2f s stopped; stops caused by: %s", s.stops,
                 s.stops == 1 ? "" : "s", s.first_stop_s.value_or(0.0), s.time_stopped_s,
                 why.empty() ? "none recorded" : why.c_str());
+  if (s.start_wait_s > 0) std::printf("; waited %.2f s at the start for the first frame", s.start_wait_s);
   if (s.refused_steps) std::printf("; %ld refused steps", s.refused_steps);
   const std::string held = reasonList(s.reason_steps);
   if (!held.empty()) std::printf("; steps per reason: %s", held.c_str());

@@ -19,6 +19,7 @@ const char* toString(SafetyState state) {
     case SafetyState::Holding: return "holding";
     case SafetyState::Resuming: return "resuming";
     case SafetyState::Refused: return "refused";
+    case SafetyState::Waiting: return "waiting";
   }
   return "?";
 }
@@ -101,6 +102,7 @@ void SafetySupervisor::reset() {
   has_accepted_ = false;
   has_cmd_ = false;
   qdot_last_.setZero();
+  moved_ = false;
   state_ = SafetyState::Normal;
 }
 
@@ -206,6 +208,7 @@ Status SafetySupervisor::update(Controller& controller, const ControlInput& in, 
 
   // ---- 2. perception
   std::uint32_t fault = kNone;
+  bool never_seen = false;  // no obstacle input has ever held data
   if (config_.check_perception && num_points_ > 0 && static_cast<int>(in.obstacles.size()) == num_points_) {
     double newest = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < num_points_; ++i) {
@@ -223,6 +226,7 @@ Status SafetySupervisor::update(Controller& controller, const ControlInput& in, 
     constexpr double kClockEps = 1e-9;  // [s] rounding of sums of control periods
     if (!(age <= config_.perception_timeout_s + kClockEps) || age < -config_.perception_timeout_s)
       fault |= kPerceptionStale;
+    never_seen = newest == -std::numeric_limits<double>::infinity();
     if (out.safety.unknown_points > 0 && config_.stop_on_unknown) fault |= kObstacleUnknown;
   }
   if (stop_requested_) fault |= kStopRequested;
@@ -257,14 +261,17 @@ Status SafetySupervisor::update(Controller& controller, const ControlInput& in, 
   }
 
   // ---- 4. stop / hold / resume
+  const bool waiting = !moved_ && never_seen && fault == kPerceptionStale;
   Status status = Status::Ok;
   const bool stopping = state_ == SafetyState::Stopping;
   if (fault != kNone || (stopping && qdot_last_.lpNorm<Eigen::Infinity>() > 0)) {
     // A fault, or a stop still running after its fault cleared: it runs to zero first.
-    stopStep(in, out, dt);
+    stopStep(in, out, dt);  // (waiting: the arm is at rest, so this holds it)
+    if (waiting) out.safety.state = SafetyState::Waiting;
     status = (fault & kPerceptionStale) ? Status::PerceptionStale : Status::Stopping;
-  } else if (state_ != SafetyState::Normal) {
-    // Resuming from rest (Holding / Refused / a finished stop) with bounded acceleration.
+  } else if (state_ != SafetyState::Normal && moved_) {
+    // Resuming from rest (Holding / Refused / a finished stop) with bounded acceleration. Before
+    // the arm's first motion the controller's command goes out as it would have at the start.
     const double envelope = qdot_last_.lpNorm<Eigen::Infinity>() + config_.max_acceleration_rad_s2 * dt;
     const double mc = out.qdot.lpNorm<Eigen::Infinity>();
     if (mc > envelope) {
@@ -287,6 +294,7 @@ Status SafetySupervisor::update(Controller& controller, const ControlInput& in, 
   out.status = status;
   state_ = out.safety.state;
   qdot_last_ = out.qdot;
+  moved_ = moved_ || out.qdot.lpNorm<Eigen::Infinity>() > 0;
   controller.commandSent(out.qdot);  // its acceleration limit continues from what was sent
   t_cmd_ = in.time_s;
   has_cmd_ = true;

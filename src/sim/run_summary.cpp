@@ -89,6 +89,7 @@ std::string RunSummary::toJson() const {
                  {"first_stop_s", safety.first_stop_s ? json(*safety.first_stop_s) : json(nullptr)},
                  {"time_stopped_s", safety.time_stopped_s},
                  {"max_perception_age_s", num(safety.max_perception_age_s)},
+                 {"start_wait_s", safety.start_wait_s},
                  {"reason_steps", reasonCounts(safety.reason_steps)},
                  {"stop_reasons", reasonCounts(safety.stop_reasons)}};
   j["judge"] = {{"protective_distance_m", judge.protective_distance_m},

@@ -8,13 +8,18 @@ namespace setik::sim {
 
 void SafetySummary::add(double t_s, double dt_s, const SafetyDiagnostics& d) {
   using namespace safety_reason;
+  if (d.state == SafetyState::Waiting) {  // the start-up wait for the first frame: not a stop
+    start_wait_s += dt_s;
+    return;
+  }
   const bool stopped_before = last_state_stopped_;
   switch (d.state) {
     case SafetyState::Refused: ++refused_steps; break;
     case SafetyState::Stopping: ++stopping_steps; break;
     case SafetyState::Holding: ++holding_steps; break;
     case SafetyState::Resuming: ++resuming_steps; break;
-    case SafetyState::Normal: break;
+    case SafetyState::Normal:
+    case SafetyState::Waiting: break;
   }
   const bool stopped = d.state == SafetyState::Stopping || d.state == SafetyState::Holding;
   if (stopped && !stopped_before) {

@@ -20,6 +20,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// An obstacle input before any camera's first frame: no data yet, stale to the supervisor (a
+// stamp of 0 would pass for a frame captured at the start).
+ObstacleInput neverSeen() {
+  ObstacleInput o;
+  o.stamp_s = -kInf;
+  return o;
+}
 }  // namespace
 
 struct SimulationRun::Impl {
@@ -60,7 +67,7 @@ struct SimulationRun::Impl {
         total_steps(static_cast<long>(std::llround(sc.duration_s * sc.control_rate_hz))),
         world(sc),
         fusion(static_cast<int>(sc.controller.control_points.size()), sc.safety.unknown_space.outside_view_is_unknown),
-        held(sc.controller.control_points.size()),
+        held(sc.controller.control_points.size(), neverSeen()),
         p_B_points(sc.controller.control_points.size(), Eigen::Vector3d::Zero()),
         unknown_near(sc.controller.control_points.size()),
         unseen(sc.controller.control_points.size(), 0.0),

@@ -46,7 +46,11 @@ def test_run_matches_setik_run(scenario_file, tmp_path):
             continue  # wall time
         ours = text[name] if name in text else ["nan" if np.isnan(v) else "%.9g" % v for v in log[name]]
         assert ours == [r[c] for r in cells], name
-    assert set(text["status"]) == {"ok"} and text["safety_state"][0] == "normal"
+    # At rest until the camera's first frame (its latency), then running normally.
+    waiting = [s == "waiting" for s in text["safety_state"]]
+    n = waiting.index(False)
+    assert n > 0 and not any(waiting[n:]) and text["safety_state"][n] == "normal"
+    assert text["status"] == ["perception_stale"] * n + ["ok"] * (len(waiting) - n)
     cli = json.loads((tmp_path / "summary.json").read_text())
     assert without(summary, TIMING) == without(cli, TIMING)
     assert summary["control_steps"] == 301 and summary["scenario"] == "case_study_1"

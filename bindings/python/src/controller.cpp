@@ -190,7 +190,8 @@ buffers; assigning to them copies (the size is fixed).)doc");
       .value("Stopping", SafetyState::Stopping)
       .value("Holding", SafetyState::Holding)
       .value("Resuming", SafetyState::Resuming)
-      .value("Refused", SafetyState::Refused);
+      .value("Refused", SafetyState::Refused)
+      .value("Waiting", SafetyState::Waiting);
   py::module_ reasons = m.def_submodule("safety_reason", "Bits of SafetyDiagnostics.reasons.");
   reasons.attr("NONE") = safety_reason::kNone;
   reasons.attr("PERCEPTION_STALE") = safety_reason::kPerceptionStale;

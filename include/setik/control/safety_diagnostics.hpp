@@ -13,6 +13,9 @@ enum class SafetyState : int {
   Holding = 2,   // stopped (q̇ = 0) until the fault clears
   Resuming = 3,  // fault cleared: the controller's command, speed ramped up at ≤ max acceleration
   Refused = 4,   // this cycle's joint state was refused (NaN/Inf or a jump): q̇ = 0
+  Waiting = 5,   // at rest from the start: no obstacle data has arrived yet (no camera's first
+                 // frame; reason kPerceptionStale). Not a fault stop: the arm's first motion
+                 // afterwards is the controller's own command
 };
 
 // Reasons, a bit set (several faults may hold at once).

@@ -39,6 +39,11 @@
 //     to zero before resuming. Resume: the controller's command scaled uniformly so that its
 //     largest joint speed grows by at most max_acceleration_rad_s2·dt per cycle (a positive uniform
 //     scale keeps the set-based decisions valid). After a refused cycle the same ramp applies.
+//  Start-up: until the arm's first motion (since construction or reset()) there is nothing to
+//     ramp back to, so the first cycle without a fault sends the controller's command unscaled
+//     (its acceleration limits start from rest, as at t = 0). Obstacle inputs that have never
+//     held data (stamp −inf, as ControlLoop and the simulator give them before a camera's first
+//     frame) are stale: the arm waits at rest (state Waiting, Status PerceptionStale).
 // Status: Ok (Normal, Resuming), PerceptionStale (stopping/holding, stale data), Stopping
 // (stopping/holding for unknown space, an obstacle inside σ_m or a stop request), InvalidInput / StateJump /
 // NonFiniteResult (refused); StateStale or Stopping from refuseCycle(). ControlOutput::safety says
@@ -120,6 +125,7 @@ class SafetySupervisor {
   double t_accepted_ = 0.0, t_cmd_ = 0.0;
   bool has_accepted_ = false, has_cmd_ = false;
   bool stop_requested_ = false;
+  bool moved_ = false;  // a non-zero command was sent since construction or reset()
   SafetyState state_ = SafetyState::Normal;
 };
 

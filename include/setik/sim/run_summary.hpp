@@ -66,6 +66,9 @@ struct SafetySummary {
   double time_stopped_s = 0.0;         // in Stopping or Holding
   std::optional<double> first_stop_s;  // first step of the first stop
   double max_perception_age_s = 0.0;
+  // At rest from the start until the first obstacle data (SafetyState::Waiting); these steps
+  // count in none of the fields above.
+  double start_wait_s = 0.0;
   // Per reason bit (safety_reason, named by safetyReasonName): the steps it held, and the stops
   // it was among the causes of (the reasons of a stop's first step).
   std::array<long, safety_reason::kNumSafetyReasons> reason_steps{};

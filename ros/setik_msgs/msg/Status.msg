@@ -8,6 +8,7 @@ uint8 STOPPING=1     # a fault: the last command's direction, its speed ramped d
 uint8 HOLDING=2      # stopped (zero command) until the fault clears
 uint8 RESUMING=3     # the fault cleared: the controller's command, speed ramped up
 uint8 REFUSED=4      # zero command at once: joint state stale, invalid or jumping, operator stop
+uint8 WAITING=5      # zero command from the start until the first obstacle data (no frame yet)
 # task_zone: where a set-based task's value lies
 uint8 ZONE_NONE=0    # between its activation thresholds (equality tasks: always)
 uint8 ZONE_LOWER=1   # beyond its lower activation threshold
