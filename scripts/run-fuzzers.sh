@@ -21,12 +21,13 @@ for fuzzer in "$build"/fuzz/fuzz_*; do
   [ -x "$fuzzer" ] || continue
   name=$(basename "$fuzzer")
   corpus="$build/corpus/$name"
-  mkdir -p "$corpus"
+  mkdir -p "$corpus" "$build/artifacts"
   seeds="fuzz/seeds/${name#fuzz_}"
   [ -d "$seeds" ] && cp -n "$seeds"/* "$corpus"/ 2>/dev/null || true
   echo "== $name for ${seconds}s"
   if ! "$fuzzer" "$corpus" -max_total_time="$seconds" -rss_limit_mb=4096 -max_len=65536 \
-       -print_final_stats=1 2>"$build/$name.log"; then
+       -print_final_stats=1 -artifact_prefix="$build/artifacts/$name-" 2>"$build/$name.log"; then
+    # the input that failed is kept as $build/artifacts/$name-crash-<sha1> (or leak-, timeout-, oom-)
     echo "FAILED: $name (see $build/$name.log)"; tail -40 "$build/$name.log"; status=1
   else
     grep -E "stat::number_of_executed_units|Done" "$build/$name.log" | tail -2
