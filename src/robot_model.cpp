@@ -16,11 +16,11 @@
 
 #include "setik/error.hpp"
 #include "setik/mesh_loader.hpp"
+#include "setik/numeric.hpp"
 
 namespace setik {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Collects urdfdom's console_bridge messages so that they end up in our error message instead
 // of being printed to the terminal.

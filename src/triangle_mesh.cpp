@@ -11,12 +11,12 @@
 #include <unordered_map>
 
 #include "setik/error.hpp"
+#include "setik/numeric.hpp"
 
 namespace setik {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // One Embree device for the process, created on first use (thread-safe static).
 RTCDevice device() {

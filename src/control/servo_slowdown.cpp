@@ -6,11 +6,11 @@
 #include <limits>
 
 #include "setik/error.hpp"
+#include "setik/numeric.hpp"
 
 namespace setik {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Jᵀ (J Jᵀ + λ² I)⁻¹ v with a fixed-size 3×3 solve (no allocation).
 void dampedSolve(const Eigen::Matrix3Xd& J, double lambda, const Eigen::Vector3d& v, Eigen::Ref<Eigen::VectorXd> out) {

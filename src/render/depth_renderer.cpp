@@ -22,7 +22,7 @@ using render_detail::CastConstants;
 using render_detail::CastImage;
 using CastRectFn = void (*)(const CastConstants&, const CastImage&, int, int, int, int);
 
-using render_detail::kInf;
+
 using render_detail::kTile;
 
 // The rectangle cast of `level` (nullptr: none, cast one ray at a time).

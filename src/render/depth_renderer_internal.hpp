@@ -8,13 +8,13 @@
 
 #include "cast_kernel.hpp"
 #include "setik/camera.hpp"
+#include "setik/numeric.hpp"
 #include "setik/render/depth_renderer.hpp"
 #include "setik/shape.hpp"
 
 namespace setik {
 
 namespace render_detail {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Culling of primitives by pixel tiles: every solid primitive lies inside a chain of balls
 // (boundingBalls), and a tile's pixel rays lie inside a cone (TileCone); a tile whose cone

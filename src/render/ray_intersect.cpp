@@ -15,7 +15,7 @@
 namespace setik {
 
 namespace {
-using render_detail::kInf;
+
 
 bool sphereInterval(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double r, double& t0, double& t1) {
   const double a = d.squaredNorm(), b = o.dot(d), c = o.squaredNorm() - r * r;

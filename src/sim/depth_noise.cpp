@@ -7,17 +7,10 @@
 
 #include "setik/error.hpp"
 #include "setik/camera.hpp"
+#include "setik/numeric.hpp"
 
 namespace setik::sim {
 
-namespace {
-std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-}  // namespace
 
 void DepthNoiseConfig::validate(const std::string& source, const std::string& field) const {
   auto bad = [&](const char* member, const char* why) { throw Error(source, field + "." + member, why); };
@@ -94,7 +87,7 @@ void DepthNoiseModel::applyRows(DepthImage& depth, std::uint64_t seed, std::uint
   // four 16-bit halves, scaled to unit variance, is Gaussian to within 1% in the body of the
   // distribution and truncated at ±3.46 σ. Every pixel's value depends only on (keys, i), so
   // any split of the rows gives the same image. The loop is branch-free (vectorised).
-  std::mt19937_64 engine(mix(seed ^ mix(stream * 0x100000001b3ULL + frame)));
+  std::mt19937_64 engine(splitmix64(seed ^ splitmix64(stream * 0x100000001b3ULL + frame)));
   const std::uint64_t keys = engine();
   const auto k1 = static_cast<std::uint32_t>(keys), k2 = static_cast<std::uint32_t>(keys >> 32);
   const std::size_t first = static_cast<std::size_t>(row_begin) * static_cast<std::size_t>(depth.width);
@@ -180,7 +173,7 @@ void DepthNoiseModel::applyToF(const DepthImage& ideal, const LabelImage& labels
   cacheCamera(camera);
   if (out.width != W || out.height != H) out.resize(W, H, 0.0f);
   const ToFEffectsConfig& c = config_.tof;
-  std::mt19937_64 engine(mix(seed ^ mix(stream * 0x100000001b3ULL + frame)));
+  std::mt19937_64 engine(splitmix64(seed ^ splitmix64(stream * 0x100000001b3ULL + frame)));
   const std::uint64_t keys = engine();
   const auto k1 = static_cast<std::uint32_t>(keys), k2 = static_cast<std::uint32_t>(keys >> 32);
   const std::size_t mask = normals_.empty() ? 0 : normals_.size() - 1;

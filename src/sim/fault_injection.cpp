@@ -9,20 +9,15 @@
 
 #include "fault_yaml.hpp"
 #include "setik/error.hpp"
+#include "setik/numeric.hpp"
 
 namespace setik::sim {
 
 namespace {
 
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 // Deterministic per (seed, stream, camera, frame).
 std::uint64_t key(std::uint64_t seed, std::uint64_t stream, int camera, std::uint64_t frame) {
-  return splitmix(splitmix(splitmix(seed ^ (stream * 0x632BE59BD9B4E019ull)) + static_cast<std::uint64_t>(camera)) + frame);
+  return splitmix64(splitmix64(splitmix64(seed ^ (stream * 0x632BE59BD9B4E019ull)) + static_cast<std::uint64_t>(camera)) + frame);
 }
 double uniform01(std::uint64_t k) { return static_cast<double>(k >> 11) * 0x1.0p-53; }
 

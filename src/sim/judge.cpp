@@ -5,11 +5,11 @@
 #include <limits>
 
 #include "setik/error.hpp"
+#include "setik/numeric.hpp"
 
 namespace setik::sim {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 }
 
 void JudgeSpec::validate(const std::string& source) const {

@@ -5,13 +5,13 @@
 
 #include "setik/error.hpp"
 #include "setik/camera.hpp"
+#include "setik/numeric.hpp"
 #include "setik/perception/distance_overlay.hpp"
 
 namespace setik::sim {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 void captureClosestFrame(const DepthCameraSensor& s, int c, double t_s, const std::vector<std::string>& names,

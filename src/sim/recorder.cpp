@@ -3,11 +3,12 @@
 #include <cmath>
 #include <limits>
 
+#include "setik/numeric.hpp"
+
 namespace setik::sim {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 void Recorder::column(std::string name, std::function<double()> value, CellText text) {

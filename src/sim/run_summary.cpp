@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <type_traits>
 
+#include "setik/yaml/json_number.hpp"
+
 namespace setik::sim {
 
 Stats Stats::of(std::vector<double> v) {
@@ -22,9 +24,6 @@ Stats Stats::of(std::vector<double> v) {
 }
 
 namespace {
-nlohmann::json num(double x) {  // JSON has no inf/NaN: null
-  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
-}
 nlohmann::json stats(const Stats& s) { return {{"median", s.median}, {"p99", s.p99}, {"max", s.max}}; }
 // {reason name: count} of the reasons that occurred (an empty object when none did).
 template <typename Counts>
@@ -46,15 +45,15 @@ std::string RunSummary::toJson() const {
   j["control_points"] = json::array();
   for (const auto& c : control_points)
     j["control_points"].push_back({{"name", c.name},
-                                   {"min_distance_m", num(c.min_distance_m)},
+                                   {"min_distance_m", jsonNumber(c.min_distance_m)},
                                    {"min_distance_at_s", c.min_distance_at_s},
-                                   {"min_true_distance_m", num(c.min_true_distance_m)},
-                                   {"safety_threshold_m", num(c.safety_threshold_m)}});
+                                   {"min_true_distance_m", jsonNumber(c.min_true_distance_m)},
+                                   {"safety_threshold_m", jsonNumber(c.safety_threshold_m)}});
   j["joints"] = json::array();
   for (const auto& q : joints)
     j["joints"].push_back({{"name", q.name}, {"min_rad", q.min_rad}, {"max_rad", q.max_rad},
-                           {"lower_limit_rad", num(q.lower_limit_rad)}, {"upper_limit_rad", num(q.upper_limit_rad)},
-                           {"velocity_limit_rad_s", num(q.velocity_limit_rad_s)}});
+                           {"lower_limit_rad", jsonNumber(q.lower_limit_rad)}, {"upper_limit_rad", jsonNumber(q.upper_limit_rad)},
+                           {"velocity_limit_rad_s", jsonNumber(q.velocity_limit_rad_s)}});
   j["walls"] = json::array();
   for (const auto& w : walls) j["walls"].push_back({{"name", w.name}, {"min_signed_distance_m", w.min_signed_distance_m}});
   j["waypoints"] = json::array();
@@ -66,9 +65,9 @@ std::string RunSummary::toJson() const {
   j["tasks"] = json::array();
   for (const auto& t : tasks)
     j["tasks"].push_back({{"name", t.name}, {"type", t.type}, {"level", t.level}, {"set_based", t.set_based},
-                          {"physical_lower", num(t.physical_lower)}, {"safety_lower", num(t.safety_lower)},
-                          {"safety_upper", num(t.safety_upper)}, {"physical_upper", num(t.physical_upper)},
-                          {"epsilon", num(t.epsilon)}, {"steps_active", t.steps_active},
+                          {"physical_lower", jsonNumber(t.physical_lower)}, {"safety_lower", jsonNumber(t.safety_lower)},
+                          {"safety_upper", jsonNumber(t.safety_upper)}, {"physical_upper", jsonNumber(t.physical_upper)},
+                          {"epsilon", jsonNumber(t.epsilon)}, {"steps_active", t.steps_active},
                           {"first_active_s", t.first_active_s ? json(*t.first_active_s) : json(nullptr)}});
   j["levels"] = json::array();
   for (const auto& l : levels)
@@ -97,13 +96,13 @@ std::string RunSummary::toJson() const {
                  {"stops", safety.stops},
                  {"first_stop_s", safety.first_stop_s ? json(*safety.first_stop_s) : json(nullptr)},
                  {"time_stopped_s", safety.time_stopped_s},
-                 {"max_perception_age_s", num(safety.max_perception_age_s)},
+                 {"max_perception_age_s", jsonNumber(safety.max_perception_age_s)},
                  {"start_wait_s", safety.start_wait_s},
                  {"reason_steps", reasonCounts(safety.reason_steps)},
                  {"stop_reasons", reasonCounts(safety.stop_reasons)}};
   json& jj = j["judge"] = json::object();
   JudgeSummary::fields(judge, [&](const char* key, const auto& v, bool) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) jj[key] = num(v);
+    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) jj[key] = jsonNumber(v);
     else jj[key] = v;
   });
   j["coverage"] = {{"enabled", coverage.enabled}, {"radius_m", coverage.radius_m}, {"voxel_m", coverage.voxel_m},
@@ -114,7 +113,7 @@ std::string RunSummary::toJson() const {
                                                {"steps_unknown_fraction", static_cast<double>(c.unknown_steps) / n},
                                                {"mean_unseen_fraction", c.unseen_sum / n},
                                                {"max_unseen_fraction", c.max_unseen_fraction},
-                                               {"min_unknown_distance_m", num(c.min_unknown_distance_m)}});
+                                               {"min_unknown_distance_m", jsonNumber(c.min_unknown_distance_m)}});
   }
   return j.dump(2);
 }

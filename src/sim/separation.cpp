@@ -12,12 +12,12 @@
 #include <limits>
 
 #include "setik/error.hpp"
+#include "setik/numeric.hpp"
 
 namespace setik::sim {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::shared_ptr<fcl::CollisionGeometryd> geometryOf(const Shape& s) {
   switch (s.type) {

@@ -6,13 +6,9 @@
 
 #include "setik/error.hpp"
 #include "setik/sim/world.hpp"
+#include "stopwatch.hpp"
 
 namespace setik::sim {
-
-namespace {
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-}  // namespace
 
 SimulatedDepthSensor::SimulatedDepthSensor(const SimulatedCameraConfig& cam, std::uint64_t seed, int index,
                                            int render_threads)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "setik/numeric.hpp"
 #include "setik/online/joint_state_history.hpp"
 #include "setik/sim/fault_injection.hpp"
 #include "setik/sim/judge.hpp"
@@ -12,14 +13,11 @@
 #include "setik/sim/recorder.hpp"
 #include "setik/sim/simulated_depth_sensor.hpp"
 #include "setik/sim/world.hpp"
+#include "stopwatch.hpp"
 
 namespace setik::sim {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The scenario as its controller kind runs it: the SafetySupervisor wraps the set-based
 // Controller's obstacle avoidance, so servo_slowdown (its own halts are its safety, as in

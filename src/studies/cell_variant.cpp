@@ -10,6 +10,7 @@
 
 #include "setik/error.hpp"
 #include "setik/kinematics.hpp"
+#include "setik/numeric.hpp"
 #include "setik/sim/perception_timeout.hpp"
 #include "setik/sim/scenario_loader.hpp"
 #include "setik/studies/sweep.hpp"
@@ -21,19 +22,13 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 // One random stream of run `index`: cameras, people and the rest draw from separate streams, so
 // that a camera pose drawn again does not change the people drawn.
 class Stream {
  public:
   Stream(std::uint64_t seed, int index, std::uint64_t stream)
-      : rng_(splitmix(splitmix(splitmix(seed ^ 0xC311C311C311C311ull) ^ stream) ^ static_cast<std::uint64_t>(index))) {}
+      : rng_(splitmix64(splitmix64(splitmix64(seed ^ 0xC311C311C311C311ull) ^ stream) ^ static_cast<std::uint64_t>(index))) {}
   double uniform(double a, double b) { return a + (b - a) * u01_(rng_); }
   bool chance(double p) { return u01_(rng_) < p; }
   // Uniform on the unit sphere (z uniform in [-1, 1], azimuth uniform).
@@ -154,7 +149,7 @@ Scenario makeCellVariant(const Scenario& base, const SweepOptions& o, int index,
   draw.occlusion = c.occlusion;
 
   Scenario sc = base;
-  sc.seed = splitmix(o.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 1);  // as every variant
+  sc.seed = splitmix64(o.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 1);  // as every variant
   const double noise_scale = rest.uniform(o.noise_scale_min, o.noise_scale_max);
   for (auto& wp : sc.goal.waypoints_B)
     for (int a = 0; a < 3; ++a) wp[a] += rest.uniform(-o.target_jitter_m, o.target_jitter_m);

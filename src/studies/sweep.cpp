@@ -11,26 +11,12 @@
 #include <thread>
 
 #include "setik/error.hpp"
+#include "setik/numeric.hpp"
 #include "setik/sim/simulation_run.hpp"
 #include "script_transform.hpp"
 
 namespace setik::sim {
 
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-
-
-
-}  // namespace
 
 void SweepOptions::validate() const {
   auto fail = [](const std::string& f, const std::string& r) { throw Error("sweep", f, r); };
@@ -81,12 +67,12 @@ Scenario makeVariant(const Scenario& base, const SweepOptions& o, int index, dou
     return sc;
   }
   if (base.people.empty()) throw Error(base.source, "people", "a sweep varies the people: the scenario has none");
-  std::mt19937_64 rng(splitmix(splitmix(o.seed) ^ static_cast<std::uint64_t>(index)));
+  std::mt19937_64 rng(splitmix64(splitmix64(o.seed) ^ static_cast<std::uint64_t>(index)));
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   auto uniform = [&](double a, double b) { return a + (b - a) * u01(rng); };
 
   Scenario sc = base;
-  sc.seed = splitmix(o.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 1);
+  sc.seed = splitmix64(o.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 1);
   const double speed = uniform(o.min_speed_mps, o.max_speed_mps);
   const double lead = uniform(o.lead_min_s, o.lead_max_s);
   const double theta = uniform(-o.path_rotation_deg, o.path_rotation_deg) * std::numbers::pi / 180.0;

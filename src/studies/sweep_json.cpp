@@ -9,8 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "setik/error.hpp"
+#include "setik/numeric.hpp"
 #include "setik/studies/sweep.hpp"
 #include "setik/studies/sweep_merge.hpp"
+#include "setik/yaml/json_number.hpp"
 
 namespace setik::sim {
 
@@ -18,7 +20,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The options that define the variants, by key (threads and the shard are not among them: they
 // change who runs a variant, not the variant).
@@ -59,11 +60,9 @@ constexpr CellDouble kCellOptions[] = {
     {"second_person_min_separation_deg", &CellOptions::second_person_min_separation_deg},
 };
 
-// Non-finite numbers are written as null; every one of them is a minimum that stayed +inf.
-json num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 // A field of a struct's field list as JSON: a number (non-finite: null), an integer, or a text
 // (empty: null).
-json fieldJson(double x) { return num(x); }
+json fieldJson(double x) { return jsonNumber(x); }
 json fieldJson(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 template <typename Int>
 json fieldJson(Int v) requires std::is_integral_v<Int> { return json(v); }
@@ -257,11 +256,11 @@ std::string SweepResult::toJson() const {
   j["runs"] = runs;
   j["violations"] = violations;
   j["non_finite"] = non_finite;
-  j["min_distance_m"] = num(min_distance_m);
-  j["min_true_distance_m"] = num(min_true_distance_m);
+  j["min_distance_m"] = jsonNumber(min_distance_m);
+  j["min_true_distance_m"] = jsonNumber(min_true_distance_m);
   j["breached"] = breached;
   j["judge"] = judgeJson(judge, false);
-  j["first_violation_speed_mps"] = num(first_violation_speed_mps);
+  j["first_violation_speed_mps"] = jsonNumber(first_violation_speed_mps);
   j["wall_time_s"] = wall_time_s;
   json& o = j["options"];
   o["runs"] = options.runs;
