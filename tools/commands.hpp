@@ -24,5 +24,6 @@ void addRun(CLI::App& app);
 void addSweep(CLI::App& app);
 void addReplay(CLI::App& app);
 void addCompare(CLI::App& app);
+void addReference(CLI::App& app);
 
 }  // namespace setik::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   setik::cli::addSweep(app);
   setik::cli::addReplay(app);
   setik::cli::addCompare(app);
+  setik::cli::addReference(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,5 +1,5 @@
 #pragma once
-// Small numeric helpers every layer uses: +infinity as a constant, and the splitmix64 mixer that
+// Small numeric helpers every layer uses: +infinity and a quiet NaN as constants, and the splitmix64 mixer that
 // derives independent, reproducible seeds and noise keys from a seed and indices.
 #include <cstdint>
 #include <limits>
@@ -7,6 +7,7 @@
 namespace setik {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // splitmix64 (Steele, Lea, Flood 2014): a bijective 64-bit mixer; consecutive inputs give
 // statistically independent outputs.

@@ -6,11 +6,11 @@
 #include <limits>
 
 #include "setik/error.hpp"
+#include "setik/numeric.hpp"
 
 namespace setik::online {
 
 namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The task the goals drive: the configuration's goal.task, by default ee_position.
 std::string goalTaskName(const OnlineConfig& c) { return c.goal ? c.goal->task : std::string("ee_position"); }
 }

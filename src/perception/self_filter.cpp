@@ -11,12 +11,12 @@
 
 namespace setik {
 
-void SelfFilterOptions::validate() const {
-  if (!std::isfinite(scale) || scale <= 0) throw Error("SelfFilterOptions", "scale", "must be positive and finite");
+void SelfFilterOptions::validate(const std::string& source, const std::string& field_prefix) const {
+  if (!std::isfinite(scale) || scale <= 0) throw Error(source, field_prefix + "scale", "must be positive and finite");
   if (!std::isfinite(padding_m) || padding_m < 0)
-    throw Error("SelfFilterOptions", "padding_m", "must be >= 0 and finite");
+    throw Error(source, field_prefix + "padding_m", "must be >= 0 and finite");
   if (!std::isfinite(tolerance_m) || tolerance_m < 0)
-    throw Error("SelfFilterOptions", "tolerance_m", "must be >= 0 and finite");
+    throw Error(source, field_prefix + "tolerance_m", "must be >= 0 and finite");
 }
 
 namespace {

@@ -12,13 +12,13 @@
 #include <nlohmann/json.hpp>
 
 #include "setik/error.hpp"
+#include "setik/numeric.hpp"
 #include "setik/report/replay_writer.hpp"
 
 namespace setik::sim::replay_detail {
 
 using nlohmann::json;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kSource = "replay";
 
 // Static geometry is written to 0.01 mm: enough for a drawing, and short in the JSON.

@@ -10,9 +10,6 @@
 
 namespace setik::sim {
 
-namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}  // namespace
 
 void captureClosestFrame(const DepthCameraSensor& s, int c, double t_s, const std::vector<std::string>& names,
                          ClosestFrame& closest) {

@@ -7,10 +7,6 @@
 
 namespace setik::sim {
 
-namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}  // namespace
-
 void Recorder::column(std::string name, std::function<double()> value, CellText text) {
   names_.push_back(std::move(name));
   values_.push_back(std::move(value));

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <type_traits>
 
-#include "setik/yaml/json_number.hpp"
+#include "setik/yaml/field_json.hpp"
 
 namespace setik::sim {
 
@@ -42,41 +42,17 @@ std::string RunSummary::toJson() const {
   j["duration_s"] = duration_s;
   j["control_rate_hz"] = control_rate_hz;
   j["perception_rate_hz"] = perception_rate_hz;
-  j["control_points"] = json::array();
-  for (const auto& c : control_points)
-    j["control_points"].push_back({{"name", c.name},
-                                   {"min_distance_m", jsonNumber(c.min_distance_m)},
-                                   {"min_distance_at_s", c.min_distance_at_s},
-                                   {"min_true_distance_m", jsonNumber(c.min_true_distance_m)},
-                                   {"safety_threshold_m", jsonNumber(c.safety_threshold_m)}});
-  j["joints"] = json::array();
-  for (const auto& q : joints)
-    j["joints"].push_back({{"name", q.name}, {"min_rad", q.min_rad}, {"max_rad", q.max_rad},
-                           {"lower_limit_rad", jsonNumber(q.lower_limit_rad)}, {"upper_limit_rad", jsonNumber(q.upper_limit_rad)},
-                           {"velocity_limit_rad_s", jsonNumber(q.velocity_limit_rad_s)}});
-  j["walls"] = json::array();
-  for (const auto& w : walls) j["walls"].push_back({{"name", w.name}, {"min_signed_distance_m", w.min_signed_distance_m}});
-  j["waypoints"] = json::array();
-  for (const auto& v : waypoints)
-    j["waypoints"].push_back({{"target", {v.target.x(), v.target.y(), v.target.z()}},
-                              {"started_at_s", v.started_at_s},
-                              {"reached_at_s", v.reached_at_s ? json(*v.reached_at_s) : json(nullptr)},
-                              {"final_error_m", v.final_error_m}});
-  j["tasks"] = json::array();
-  for (const auto& t : tasks)
-    j["tasks"].push_back({{"name", t.name}, {"type", t.type}, {"level", t.level}, {"set_based", t.set_based},
-                          {"physical_lower", jsonNumber(t.physical_lower)}, {"safety_lower", jsonNumber(t.safety_lower)},
-                          {"safety_upper", jsonNumber(t.safety_upper)}, {"physical_upper", jsonNumber(t.physical_upper)},
-                          {"epsilon", jsonNumber(t.epsilon)}, {"steps_active", t.steps_active},
-                          {"first_active_s", t.first_active_s ? json(*t.first_active_s) : json(nullptr)}});
+  j["control_points"] = fieldJson(control_points);
+  j["joints"] = fieldJson(joints);
+  j["walls"] = fieldJson(walls);
+  j["waypoints"] = fieldJson(waypoints);
+  j["tasks"] = fieldJson(tasks);
   j["levels"] = json::array();
   for (const auto& l : levels)
     j["levels"].push_back({{"name", l.name}, {"scaled_steps", l.scaled_steps}, {"change_steps", l.change_steps},
                            {"min_scale", l.min_scale},
                            {"mean_scale_when_scaled", l.scaled_steps > 0 ? json(l.scale_sum / static_cast<double>(l.scaled_steps)) : json(nullptr)}});
-  j["stall"] = {{"steps", stall.steps}, {"first_s", stall.first_s ? json(*stall.first_s) : json(nullptr)},
-                {"longest_s", stall.longest_s}, {"first_task", stall.first_task},
-                {"first_holding_task", stall.first_holding_task}};
+  j["stall"] = fieldsJson(stall);
   j["solver_time_us"] = stats(solver_time_us);
   j["perception_time_ms"] = stats(perception_time_ms);
   j["render_time_ms"] = stats(render_time_ms);
@@ -100,11 +76,7 @@ std::string RunSummary::toJson() const {
                  {"start_wait_s", safety.start_wait_s},
                  {"reason_steps", reasonCounts(safety.reason_steps)},
                  {"stop_reasons", reasonCounts(safety.stop_reasons)}};
-  json& jj = j["judge"] = json::object();
-  JudgeSummary::fields(judge, [&](const char* key, const auto& v, bool) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) jj[key] = jsonNumber(v);
-    else jj[key] = v;
-  });
+  j["judge"] = fieldsJson(judge);
   j["coverage"] = {{"enabled", coverage.enabled}, {"radius_m", coverage.radius_m}, {"voxel_m", coverage.voxel_m},
                    {"human_speed_mps", coverage.human_speed_mps}, {"control_points", json::array()}};
   for (const auto& c : coverage.points) {

@@ -150,7 +150,7 @@ TEST(OnlineConfig, ReadsAScenarioFileAsIs) {
   ASSERT_TRUE(c.goal.has_value());
   EXPECT_EQ(c.goal->waypoints_B.size(), 2u);
   EXPECT_EQ(c.goal->laps, 3);
-  EXPECT_DOUBLE_EQ(c.perception.filter_padding_m, 0.03);
+  EXPECT_DOUBLE_EQ(c.perception.self_filter.padding_m, 0.03);
   EXPECT_DOUBLE_EQ(c.control_rate_hz, 100.0);
   EXPECT_TRUE(c.safety.enabled);
   // Every shipped scenario serves as a configuration (the ignored keys follow the scenario format).

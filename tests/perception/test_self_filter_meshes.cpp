@@ -163,10 +163,7 @@ TEST(SelfFilterMeshes, CaseStudyCameraSeesTheMeshesAndTheFilterRemovesThem) {
   const auto& cc = sc.cameras[0];
   const CameraModel cam(cc.width, cc.height, cc.fx, cc.fy, cc.cx, cc.cy, cc.distortion);
   sim::World world(sc);
-  SelfFilterOptions options;
-  options.scale = sc.perception.filter_scale;
-  options.padding_m = sc.perception.filter_padding_m;
-  options.tolerance_m = sc.perception.filter_tolerance_m;
+  const SelfFilterOptions& options = sc.perception.self_filter;
   SelfFilter filter(sc.model, cam, cc.X_BC, options);
   const int arm_first = static_cast<int>(world.obstacleShapes().size());
   const int arm_end = static_cast<int>(world.renderShapes().size());  // then the planes

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "setik/error.hpp"
+#include "setik/fields.hpp"
 #include "setik/robot_model.hpp"
 
 namespace setik::python {
@@ -110,6 +111,22 @@ class Fields {
         },
         doc);
     names_.emplace_back(name);
+    return *this;
+  }
+  // Every field of T's field list (setik/fields.hpp), each by its type; `finish()` follows.
+  Fields& all() requires HasFields<T> {
+    const T defaults{};
+    forEachField<T>([this, &defaults](const auto& f) {
+      using M = std::remove_reference_t<decltype(std::declval<T&>().*(f.member))>;
+      // The doc with the default value (pybind11 copies both texts); a field list's keys are
+      // string literals, so their views are NUL-terminated.
+      const std::string value = fieldText(defaults.*(f.member));
+      const std::string doc = std::string(f.doc) + (value.empty() ? "" : " (default " + value + ")");
+      if constexpr (std::is_same_v<M, Eigen::Vector3d>) vec3(f.key.data(), f.member, doc.c_str());
+      else if constexpr (std::is_same_v<M, Eigen::VectorXd>) vecX(f.key.data(), f.member, doc.c_str());
+      else if constexpr (std::is_same_v<M, Eigen::Quaterniond>) quat(f.key.data(), f.member, doc.c_str());
+      else field(f.key.data(), f.member, doc.c_str());
+    });
     return *this;
   }
   // Any other property (its own getter and setter).

@@ -323,16 +323,7 @@ void bindControllerClass(py::module_& m) {
 
 void bindSafety(py::module_& m) {
   py::class_<SafetyConfig> sc(m, "SafetyConfig", "Fault handling of the SafetySupervisor (docs/safety.md).");
-  Fields<SafetyConfig>(sc)
-      .field("perception_timeout_s", &SafetyConfig::perception_timeout_s, "Max age of the newest obstacle data [s].")
-      .field("max_deceleration_rad_s2", &SafetyConfig::max_deceleration_rad_s2, "[rad/s²] per joint while stopping; 0 = the controller's acceleration limits.")
-      .field("max_acceleration_rad_s2", &SafetyConfig::max_acceleration_rad_s2, "[rad/s²] of the largest joint speed while resuming.")
-      .field("jump_ratio", &SafetyConfig::jump_ratio, "Tolerance factor on q̇max·Δt for the jump check.")
-      .field("jump_abs_rad", &SafetyConfig::jump_abs_rad, "Plus this absolute tolerance [rad|m].")
-      .field("check_perception", &SafetyConfig::check_perception, "Stale / unknown checks (with control points).")
-      .field("stop_on_unknown", &SafetyConfig::stop_on_unknown, "Unknown surroundings of a control point: stop.")
-      .field("stop_inside_physical", &SafetyConfig::stop_inside_physical, "An obstacle closer than σ_m: stop.")
-      .finish();
+  Fields<SafetyConfig>(sc).all().finish();
   sc.def("validate", &SafetyConfig::validate, py::arg("source") = "safety config", "Raise setik.Error on a bad value.");
 
   py::class_<Supervised>(m, "SafetySupervisor", R"doc(

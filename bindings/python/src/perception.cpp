@@ -137,36 +137,15 @@ optical axis; pixel (u, v) = (column, row), integer coordinates at pixel centres
 
 void bindObstaclePerception(py::module_& m) {
   py::class_<SelfFilterOptions> sf(m, "SelfFilterOptions", "Self-filter: the robot's collision shapes inflated, then removed.");
-  Fields<SelfFilterOptions>(sf)
-      .field("scale", &SelfFilterOptions::scale, "Multiplies every dimension of each collision shape (1).")
-      .field("padding_m", &SelfFilterOptions::padding_m, "Then added on every surface [m] (0).")
-      .field("tolerance_m", &SelfFilterOptions::tolerance_m, "A pixel is the robot's when d > d_virtual − t [m] (0.05).")
-      .finish();
+  Fields<SelfFilterOptions>(sf).all().finish();
   py::class_<DepthDistanceOptions> dd(m, "DepthDistanceOptions", "Depth-space distances (Flacco et al. 2015).");
-  Fields<DepthDistanceOptions>(dd)
-      .field("rho_m", &DepthDistanceOptions::rho_m, "Half side of the region of surveillance [m] (0.5).")
-      .field("min_valid_depth_m", &DepthDistanceOptions::min_valid_depth_m, "Depths <= this are invalid [m] (0).")
-      .field("max_valid_depth_m", &DepthDistanceOptions::max_valid_depth_m, "Depths above are invalid [m] (inf).")
-      .field("shadows_from_any_depth", &DepthDistanceOptions::shadows_from_any_depth,
-             "An occluder nearer than d_p − ρ still casts its shadow (True).")
-      .finish();
+  Fields<DepthDistanceOptions>(dd).all().finish();
   py::class_<OutlierRejectionOptions> orj(
       m, "OutlierRejectionOptions",
       "Outlier rejection: a pixel needs min_neighbours of its window at a similar depth, else it is ignored.");
-  Fields<OutlierRejectionOptions>(orj)
-      .field("enabled", &OutlierRejectionOptions::enabled, "Reject unsupported pixels (True).")
-      .field("window_radius_px", &OutlierRejectionOptions::window_radius_px, "1: a 3×3 window, 2: 5×5, 3: 7×7 (1).")
-      .field("min_neighbours", &OutlierRejectionOptions::min_neighbours, "Supporting pixels needed in the window (2).")
-      .field("depth_tolerance_m", &OutlierRejectionOptions::depth_tolerance_m, "Similar depth: within this [m] (0.02)...")
-      .field("depth_tolerance_per_m", &OutlierRejectionOptions::depth_tolerance_per_m,
-             "... plus this times the depth [m/m] (0.03).")
-      .finish();
+  Fields<OutlierRejectionOptions>(orj).all().finish();
   py::class_<ObstaclePerceptionOptions> po(m, "ObstaclePerceptionOptions", "Options of ObstaclePerception.");
-  Fields<ObstaclePerceptionOptions>(po)
-      .field("filter", &ObstaclePerceptionOptions::filter, "SelfFilterOptions")
-      .field("outliers", &ObstaclePerceptionOptions::outliers, "OutlierRejectionOptions")
-      .field("distance", &ObstaclePerceptionOptions::distance, "DepthDistanceOptions")
-      .finish();
+  Fields<ObstaclePerceptionOptions>(po).all().finish();
 
   py::class_<PointDistance>(m, "PointDistance", "The closest obstacle point of one control point in one frame.")
       .def_readonly("found", &PointDistance::found, "An obstacle point within rho_m.")

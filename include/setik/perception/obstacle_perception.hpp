@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "setik/control_point.hpp"
+#include "setik/fields.hpp"
 #include "setik/kinematics.hpp"
 #include "setik/perception/depth_distance.hpp"
 #include "setik/perception/self_filter.hpp"
@@ -19,6 +20,15 @@ struct ObstaclePerceptionOptions {
   SelfFilterOptions filter;
   OutlierRejectionOptions outliers;  // applied to the self-filtered frame (on by default)
   DepthDistanceOptions distance;
+
+  static constexpr auto fields() {
+    using C = ObstaclePerceptionOptions;
+    return std::tuple{
+        Field{"filter", &C::filter, "the self-filter (SelfFilterOptions)"},
+        Field{"outliers", &C::outliers, "outlier rejection on the self-filtered frame (OutlierRejectionOptions)"},
+        Field{"distance", &C::distance, "depth-space distances (DepthDistanceOptions)"},
+    };
+  }
 };
 
 class ObstaclePerception {

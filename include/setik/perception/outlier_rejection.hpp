@@ -17,15 +17,27 @@
 #include <string>
 
 #include "setik/render/image.hpp"
+#include "setik/fields.hpp"
 
 namespace setik {
 
 struct OutlierRejectionOptions {
   bool enabled = true;
-  int window_radius_px = 1;             // 1: 3×3 window, 2: 5×5 (1..3)
-  int min_neighbours = 2;               // of the window's other pixels (1..(2r+1)²−1)
-  double depth_tolerance_m = 0.02;      // similar depth: |d_n − d| <= this + per_m · d [m]
-  double depth_tolerance_per_m = 0.03;  // structured light / ToF noise grows with depth [m/m]
+  int window_radius_px = 1;
+  int min_neighbours = 2;
+  double depth_tolerance_m = 0.02;
+  double depth_tolerance_per_m = 0.03;
+
+  static constexpr auto fields() {
+    using C = OutlierRejectionOptions;
+    return std::tuple{
+        Field{"enabled", &C::enabled, "drop depth pixels too few neighbours support"},
+        Field{"window_radius_px", &C::window_radius_px, "1: 3×3 window, 2: 5×5 (1..3)"},
+        Field{"min_neighbours", &C::min_neighbours, "supporting neighbours needed, of the window's other pixels (1..(2r+1)²−1)"},
+        Field{"depth_tolerance_m", &C::depth_tolerance_m, "similar depth: |d_n − d| <= this + per_m · d [m]"},
+        Field{"depth_tolerance_per_m", &C::depth_tolerance_per_m, "plus this per metre of depth (noise grows with depth) [m/m]"},
+    };
+  }
   // Throws setik::Error(source, field_prefix + field, reason), e.g. source a scenario file and
   // field_prefix "perception.outliers.".
   void validate(const std::string& source = "OutlierRejectionOptions", const std::string& field_prefix = "") const;

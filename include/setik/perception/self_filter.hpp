@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "setik/fields.hpp"
 #include "setik/kinematics.hpp"
 #include "setik/camera.hpp"
 #include "setik/render/depth_renderer.hpp"
@@ -27,11 +28,22 @@
 namespace setik {
 
 struct SelfFilterOptions {
-  double scale = 1.0;         // multiplies every dimension of each collision shape
-  double padding_m = 0.0;     // then added on every surface [m]
-  double tolerance_m = 0.05;  // t [m] (realtime_urdf_filter's default)
-  // Throws setik::Error("SelfFilterOptions", field, reason) on non-finite/negative values.
-  void validate() const;
+  double scale = 1.0;
+  double padding_m = 0.0;
+  double tolerance_m = 0.05;
+
+  static constexpr auto fields() {
+    using C = SelfFilterOptions;
+    return std::tuple{
+        Field{"scale", &C::scale, "multiplies every dimension of each collision shape"},
+        Field{"padding_m", &C::padding_m, "then added on every surface [m]"},
+        Field{"tolerance_m", &C::tolerance_m,
+              "a pixel is the robot's when its depth exceeds the virtual depth minus this [m] "
+              "(realtime_urdf_filter's default)"},
+    };
+  }
+  // Throws setik::Error(source, field_prefix + field, reason) on non-finite or negative values.
+  void validate(const std::string& source = "SelfFilterOptions", const std::string& field_prefix = "") const;
 };
 
 class SelfFilter {

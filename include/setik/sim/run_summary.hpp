@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "setik/control/safety_diagnostics.hpp"
+#include "setik/fields.hpp"
 
 namespace setik::sim {
 
@@ -19,22 +20,55 @@ struct Stats {
 
 struct ControlPointSummary {
   std::string name;
-  double min_distance_m = 0.0;        // measured: min over control steps of ‖O_i − P_i(q)‖ (inf: never)
+  double min_distance_m = 0.0;
   double min_distance_at_s = 0.0;
-  double min_true_distance_m = 0.0;   // ground truth: min distance to any simulated solid
-  double safety_threshold_m = 0.0;    // of its obstacle task (NaN when there is none)
+  double min_true_distance_m = 0.0;
+  double safety_threshold_m = 0.0;
+
+  static constexpr auto fields() {
+    using C = ControlPointSummary;
+    return std::tuple{
+        Field{"name", &C::name, "the control point"},
+        Field{"min_distance_m", &C::min_distance_m, "measured: least over the control steps of ‖O_i − P_i(q)‖ [m] (null: never)"},
+        Field{"min_distance_at_s", &C::min_distance_at_s, "when [s]"},
+        Field{"min_true_distance_m", &C::min_true_distance_m, "ground truth: least distance to any simulated solid [m]"},
+        Field{"safety_threshold_m", &C::safety_threshold_m, "σ_s of its obstacle task [m] (null when there is none)"},
+    };
+  }
 };
 
 struct JointSummary {
   std::string name;
-  double min_rad = 0.0, max_rad = 0.0;
-  double lower_limit_rad = 0.0, upper_limit_rad = 0.0;  // URDF (physical) limits (±inf: none)
-  double velocity_limit_rad_s = 0.0;  // the controller's |q̇| limit (its config's or the URDF's)
+  double min_rad = 0.0;
+  double max_rad = 0.0;
+  double lower_limit_rad = 0.0;
+  double upper_limit_rad = 0.0;
+  double velocity_limit_rad_s = 0.0;
+
+  static constexpr auto fields() {
+    using C = JointSummary;
+    return std::tuple{
+        Field{"name", &C::name, "the joint"},
+        Field{"min_rad", &C::min_rad, "least position over the run [rad|m]"},
+        Field{"max_rad", &C::max_rad, "greatest position over the run [rad|m]"},
+        Field{"lower_limit_rad", &C::lower_limit_rad, "URDF (physical) lower limit [rad|m] (null: none)"},
+        Field{"upper_limit_rad", &C::upper_limit_rad, "URDF (physical) upper limit [rad|m] (null: none)"},
+        Field{"velocity_limit_rad_s", &C::velocity_limit_rad_s,
+              "the controller's |q̇| limit (its config's or the URDF's) [rad/s|m/s]"},
+    };
+  }
 };
 
 struct WallSummary {
   std::string name;
-  double min_signed_distance_m = 0.0;  // min over the run of nᵀ(p_E − c) (< 0: outside)
+  double min_signed_distance_m = 0.0;
+
+  static constexpr auto fields() {
+    using C = WallSummary;
+    return std::tuple{Field{"name", &C::name, "the wall task"},
+                      Field{"min_signed_distance_m", &C::min_signed_distance_m,
+                            "least over the run of nᵀ(p − c) [m] (< 0: outside)"}};
+  }
 };
 
 struct VisitSummary {
@@ -42,17 +76,48 @@ struct VisitSummary {
   std::optional<double> reached_at_s;
   double final_error_m = 0.0;
   double started_at_s = 0.0;
+
+  static constexpr auto fields() {
+    using C = VisitSummary;
+    return std::tuple{
+        Field{"target", &C::target, "the waypoint [m, B]"},
+        Field{"started_at_s", &C::started_at_s, "the visit's start [s]"},
+        Field{"reached_at_s", &C::reached_at_s, "when the end effector came within the tolerance [s] (null: never)"},
+        Field{"final_error_m", &C::final_error_m, "end-effector distance to the waypoint when the visit ended [m]"},
+    };
+  }
 };
 
 struct TaskActivity {
   std::string name;
-  std::string type;                    // taskTypeName(): "joint_limit", "wall", "obstacle", ...
-  int level = 0;                       // priority level (0 = highest)
+  std::string type;
+  int level = 0;
   bool set_based = false;
   // Thresholds of set-based tasks (±inf / NaN when absent): σ_m, σ_s,l, σ_s,u, σ_M, ε.
-  double physical_lower = 0, safety_lower = 0, safety_upper = 0, physical_upper = 0, epsilon = 0;
-  int steps_active = 0;                // control steps in which the task's rows were solved
+  double physical_lower = 0;
+  double safety_lower = 0;
+  double safety_upper = 0;
+  double physical_upper = 0;
+  double epsilon = 0;
+  int steps_active = 0;
   std::optional<double> first_active_s;
+
+  static constexpr auto fields() {
+    using C = TaskActivity;
+    return std::tuple{
+        Field{"name", &C::name, "the task"},
+        Field{"type", &C::type, "its type: joint_limit, wall, obstacle, ..."},
+        Field{"level", &C::level, "its priority level (0: highest)"},
+        Field{"set_based", &C::set_based, "a set-based task"},
+        Field{"physical_lower", &C::physical_lower, "σ_m (null: none)"},
+        Field{"safety_lower", &C::safety_lower, "σ_s,l (null: none)"},
+        Field{"safety_upper", &C::safety_upper, "σ_s,u (null: none)"},
+        Field{"physical_upper", &C::physical_upper, "σ_M (null: none)"},
+        Field{"epsilon", &C::epsilon, "ε, the activation band (null: none)"},
+        Field{"steps_active", &C::steps_active, "control steps in which the task's rows were solved"},
+        Field{"first_active_s", &C::first_active_s, "the first of them [s] (null: never)"},
+    };
+  }
 };
 
 // The joint box's effect on one priority level (LevelDiagnostics): in how many control steps
@@ -71,7 +136,18 @@ struct StallSummary {
   long steps = 0;
   std::optional<double> first_s;
   double longest_s = 0.0;
-  std::string first_task, first_holding_task;  // at the first stalled step ("" when none)
+  std::string first_task, first_holding_task;
+
+  static constexpr auto fields() {
+    using C = StallSummary;
+    return std::tuple{
+        Field{"steps", &C::steps, "control steps with an equality task starved for the stall time"},
+        Field{"first_s", &C::first_s, "the first of them [s] (null: none)"},
+        Field{"longest_s", &C::longest_s, "the longest starvation [s]"},
+        Field{"first_task", &C::first_task, "the starved task at the first stalled step"},
+        Field{"first_holding_task", &C::first_holding_task, "the task that held it there"},
+    };
+  }
 };
 
 // Fault handling of a run (docs/safety.md): the SafetySupervisor's states.
@@ -111,24 +187,27 @@ struct JudgeSummary {
   long joint_limit_steps = 0;          // a joint beyond its URDF limits
   long wall_crossing_steps = 0;        // a wall's guarded point beyond the wall's plane
 
-  // Every field, each named once: f(key, member, per_run), per_run true for the fields that
-  // mean something for one run only (not for a sweep's totals). summary.json and sweep.json
-  // are written, and sweep.json read, from this list.
-  template <class Self, class F>
-  static void fields(Self& s, F&& f) {
-    f("protective_distance_m", s.protective_distance_m, false);
-    f("violation_distance_m", s.violation_distance_m, false);
-    f("moving_speed_mps", s.moving_speed_mps, true);
-    f("min_separation_m", s.min_separation_m, false);
-    f("min_separation_at_s", s.min_separation_at_s, true);
-    f("violations", s.violations, false);
-    f("protective_breaches", s.protective_breaches, false);
-    f("person_caused", s.person_caused, false);
-    f("time_below_protective_s", s.time_below_protective_s, false);
-    f("max_approach_speed_mps", s.max_approach_speed_mps, false);
-    f("min_object_separation_m", s.min_object_separation_m, true);
-    f("joint_limit_steps", s.joint_limit_steps, false);
-    f("wall_crossing_steps", s.wall_crossing_steps, false);
+  static constexpr auto fields() {
+    using C = JudgeSummary;
+    constexpr bool kPerRun = true;
+    return std::tuple{
+        Field{"protective_distance_m", &C::protective_distance_m, "the judge's protective distance [m]"},
+        Field{"violation_distance_m", &C::violation_distance_m, "the judge's violation distance [m]"},
+        Field{"moving_speed_mps", &C::moving_speed_mps, "the arm counts as moving toward above this [m/s]", kPerRun},
+        Field{"min_separation_m", &C::min_separation_m, "arm surface to any person, least over the run [m] (null: none)"},
+        Field{"min_separation_at_s", &C::min_separation_at_s, "when [s]", kPerRun},
+        Field{"violations", &C::violations, "control steps, robot-caused, below the violation distance"},
+        Field{"protective_breaches", &C::protective_breaches, "control steps, robot-caused, below the protective distance"},
+        Field{"person_caused", &C::person_caused,
+              "control steps below the protective distance with the arm not moving toward the person"},
+        Field{"time_below_protective_s", &C::time_below_protective_s, "time below the protective distance [s]"},
+        Field{"max_approach_speed_mps", &C::max_approach_speed_mps,
+              "fastest approach of the arm's closest point while below the protective distance [m/s]"},
+        Field{"min_object_separation_m", &C::min_object_separation_m,
+              "moving links to the static objects, least (information) [m]", kPerRun},
+        Field{"joint_limit_steps", &C::joint_limit_steps, "control steps with a joint beyond its URDF limits"},
+        Field{"wall_crossing_steps", &C::wall_crossing_steps, "control steps with a wall's guarded point beyond its plane"},
+    };
   }
 };
 

@@ -1,0 +1,102 @@
+#pragma once
+// Field lists: a plain configuration or summary struct names each of its fields once, in a
+// static function that returns them as a tuple,
+//
+//   struct SafetyConfig {
+//     double perception_timeout_s = 0.100;
+//     ...
+//     static constexpr auto fields() {
+//       return std::tuple{Field{"perception_timeout_s", &SafetyConfig::perception_timeout_s,
+//                               "max age of the newest obstacle data [s]"}, ...};
+//     }
+//   };
+//
+// and everything that reads, writes or shows the struct derives from that list: the YAML
+// reading (setik/yaml/field_yaml.hpp: the same strict errors that name file, key and reason),
+// JSON writing and reading (setik/yaml/field_json.hpp), the Python attributes, and the
+// reference tables of docs/ (`setik reference`). A new field is then written in the struct
+// and its line of the list, and nowhere else. Range checks stay in the struct's validate().
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace setik {
+
+template <class T, class M>
+struct Field {
+  std::string_view key;   // its name in YAML, JSON and Python (a string literal)
+  M T::*member;
+  std::string_view doc;   // one line: meaning, units, what 0 or inf mean
+  bool per_run = false;   // (summaries) meaningful for one run only, not for a sweep's totals
+};
+template <class T, class M>
+Field(const char*, M T::*, const char*) -> Field<T, M>;
+template <class T, class M>
+Field(const char*, M T::*, const char*, bool) -> Field<T, M>;
+
+template <class T>
+concept HasFields = requires { T::fields(); };
+
+// A list of structs that have field lists (std::vector<T>): written as a list of mappings.
+template <class M>
+struct IsFieldsList : std::false_type {};
+template <HasFields E, class A>
+struct IsFieldsList<std::vector<E, A>> : std::true_type {};
+
+// f(field) for each field of T, in the list's order.
+template <HasFields T, class F>
+constexpr void forEachField(F&& f) {
+  std::apply([&f](const auto&... field) { (f(field), ...); }, T::fields());
+}
+
+// The key path of the first field in which a and b differ ("" when none does; a nested
+// struct's fields as "outer.inner", a list's as "list[i].inner"; numbers compared with ==, so NaN differs from itself).
+template <HasFields T>
+std::string firstDifference(const T& a, const T& b) {
+  std::string diff;
+  forEachField<T>([&](const auto& f) {
+    if (!diff.empty()) return;
+    using M = std::remove_cvref_t<decltype(a.*(f.member))>;
+    if constexpr (HasFields<M>) {
+      const std::string inner = firstDifference(a.*(f.member), b.*(f.member));
+      if (!inner.empty()) diff = std::string(f.key) + "." + inner;
+    } else if constexpr (IsFieldsList<M>::value) {
+      const M &x = a.*(f.member), &y = b.*(f.member);
+      if (x.size() != y.size()) diff = std::string(f.key);
+      for (std::size_t i = 0; i < x.size() && diff.empty(); ++i) {
+        const std::string inner = firstDifference(x[i], y[i]);
+        if (!inner.empty()) diff = std::string(f.key) + "[" + std::to_string(i) + "]." + inner;
+      }
+    } else if (!(a.*(f.member) == b.*(f.member))) {
+      diff = std::string(f.key);
+    }
+  });
+  return diff;
+}
+
+// A field's value as a short text, for the reference tables and the Python docs: numbers as
+// %g ("inf" for infinity), booleans as true/false, texts quoted, 3-vectors as [x, y, z]; ""
+// for anything else (a nested struct, a dynamic vector).
+template <class M>
+std::string fieldText(const M& v) {
+  auto number = [](double x) {
+    if (std::isinf(x)) return std::string(x > 0 ? "inf" : "-inf");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return std::string(buf);
+  };
+  if constexpr (std::is_same_v<M, bool>) return v ? "true" : "false";
+  else if constexpr (std::is_arithmetic_v<M>) return number(static_cast<double>(v));
+  else if constexpr (std::is_same_v<M, std::string>) return "\"" + v + "\"";
+  else if constexpr (std::is_same_v<M, Eigen::Vector3d>)
+    return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
+  else return "";
+}
+
+}  // namespace setik
