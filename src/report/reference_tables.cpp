@@ -101,6 +101,10 @@ std::string referenceTables() {
   out += section("summary.json `judge`, sweep.json `judge`",
                  "The judge's verdict on the true geometry. A sweep's totals leave out the one-run fields.",
                  sim::JudgeSummary{}, false);
+  out += section("summary.json `safety`",
+                 "The SafetySupervisor's states over the run; also `reason_steps` and `stop_reasons`, "
+                 "{reason name: control steps, stops} of the reasons that occurred (docs/safety.md).",
+                 sim::SafetySummary{}, false);
   out += section("summary.json `control_points[]`", "Per control point.", sim::ControlPointSummary{}, false);
   out += section("summary.json `joints[]`", "Per joint.", sim::JointSummary{}, false);
   out += section("summary.json `walls[]`", "Per wall task.", sim::WallSummary{}, false);

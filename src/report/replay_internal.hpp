@@ -14,6 +14,7 @@
 #include "setik/error.hpp"
 #include "setik/numeric.hpp"
 #include "setik/report/replay_writer.hpp"
+#include "setik/sim/log_columns.hpp"
 
 namespace setik::sim::replay_detail {
 
@@ -50,7 +51,7 @@ class LogView {
  public:
   LogView(const RunLog& log, double fallback_dt) : log_(log) {
     if (log.numRows() == 0) throw Error(kSource, "log", "has no rows");
-    const int t = required("t_s");
+    const int t = required(log_column::kTime);
     rows_ = static_cast<long>(log.numRows());
     t0_ = log.at(0, t);
     dt_ = rows_ > 1 ? (log.at(static_cast<std::size_t>(rows_ - 1), t) - t0_) / static_cast<double>(rows_ - 1)
@@ -61,10 +62,10 @@ class LogView {
       if (!(std::abs(time(i) - at(i, t)) <= 1e-6 + 1e-3 * dt_))
         throw Error(kSource, "t_s", "rows are not evenly spaced in time (row " + std::to_string(i) + ")");
   }
-  int column(const std::string& name) const { return log_.column(name); }
-  int required(const std::string& name) const {
+  int column(std::string_view name) const { return log_.column(name); }
+  int required(std::string_view name) const {
     const int c = log_.column(name);
-    if (c < 0) throw Error(kSource, name, "missing column in the log");
+    if (c < 0) throw Error(kSource, std::string(name), "missing column in the log");
     return c;
   }
   double at(long row, int col) const { return log_.at(static_cast<std::size_t>(row), col); }

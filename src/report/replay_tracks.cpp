@@ -11,6 +11,7 @@
 #include "replay_encoding.hpp"
 #include "replay_internal.hpp"
 #include "setik/kinematics.hpp"
+#include "setik/sim/log_columns.hpp"
 #include "setik/tasks/thresholds.hpp"
 
 namespace setik::sim::replay_detail {
@@ -18,9 +19,10 @@ namespace setik::sim::replay_detail {
 namespace {
 
 // Three consecutive columns name_x, name_y, name_z; the index of the first or -1.
-int xyzColumns(const LogView& log, const std::string& name) {
-  const int x = log.column(name + "_x");
-  return x >= 0 && log.column(name + "_y") == x + 1 && log.column(name + "_z") == x + 2 ? x : -1;
+int xyzColumns(const LogView& log, std::string_view name) {
+  const int x = log.column(log_column::axis(name, 0));
+  return x >= 0 && log.column(log_column::axis(name, 1)) == x + 1 && log.column(log_column::axis(name, 2)) == x + 2 ? x
+                                                                                                               : -1;
 }
 
 // The rotation's quaternion on the same side as the previous row's (q and −q are the same
@@ -42,7 +44,7 @@ std::vector<double> Builder::tolerances(int positions, int quaternions) const {
 void Builder::arm() {
   const RobotModel& model = *sc.model;
   std::vector<int> qcol;
-  for (const auto& j : model.joints()) qcol.push_back(log.required("q_" + j.name));
+  for (const auto& j : model.joints()) qcol.push_back(log.required(log_column::jointPosition(j.name)));
   std::vector<int> posed;  // chain links with visual shapes
   json links = json::array(), bodies = json::array();
   for (int i = 0; i < model.numLinks(); ++i) {
@@ -134,9 +136,9 @@ void Builder::tasks() {
   json out = json::array();
   for (const TaskActivity& a : summary.tasks) {
     if (!a.set_based) continue;
-    const int cv = log.column("task_" + a.name + "_value"), ca = log.column("task_" + a.name + "_active");
+    const int cv = log.column(log_column::taskValue(a.name)), ca = log.column(log_column::taskActive(a.name));
     if (cv < 0 || ca < 0) continue;
-    const int cz = log.column("task_" + a.name + "_in_zone");  // preferred when the log has it
+    const int cz = log.column(log_column::taskInZone(a.name));  // preferred when the log has it
     Thresholds th;
     th.physical_lower = a.physical_lower;
     th.safety_lower = std::isfinite(a.safety_lower) ? a.safety_lower : -Thresholds::kInf;
@@ -178,9 +180,10 @@ void Builder::controlPoints() {
   json out = json::array();
   for (std::size_t i = 0; i < sc.controller.control_points.size(); ++i) {
     const std::string& name = sc.controller.control_points[i].name;
-    const std::string cp = "cp_" + name;
-    const int cpx = xyzColumns(log, cp), cox = xyzColumns(log, cp + "_closest");
-    const int cf = log.column(cp + "_found"), cd = log.column(cp + "_distance_m");
+    const int cpx = xyzColumns(log, log_column::controlPoint(name));
+    const int cox = xyzColumns(log, log_column::controlPointClosest(name));
+    const int cf = log.column(log_column::controlPointFound(name));
+    const int cd = log.column(log_column::controlPointDistance(name));
     if (cpx < 0 || cox < 0 || cf < 0 || cd < 0) continue;
     std::string task;
     for (const auto& level : sc.controller.levels)
@@ -212,8 +215,8 @@ void Builder::controlPoints() {
 
 // The judge's closest arm–person pair, when the log has it (and its protective distance).
 void Builder::judge() {
-  const int arm = xyzColumns(log, "judge_arm"), person = xyzColumns(log, "judge_person");
-  const int sep = log.column("judge_separation_m");
+  const int arm = xyzColumns(log, log_column::kJudgeArm), person = xyzColumns(log, log_column::kJudgePerson);
+  const int sep = log.column(log_column::kJudgeSeparation);
   if (arm < 0 || person < 0 || sep < 0) return;
   detail::TrackBuilder track(tolerances(7), stride);
   for (long r = 0; r < log.rows(); ++r) {

@@ -4,11 +4,12 @@
 #include <limits>
 
 #include "setik/numeric.hpp"
+#include "setik/sim/log_columns.hpp"
 
 namespace setik::sim {
 
-void Recorder::column(std::string name, std::function<double()> value, CellText text) {
-  names_.push_back(std::move(name));
+void Recorder::column(std::string_view name, std::function<double()> value, CellText text) {
+  names_.emplace_back(name);
   values_.push_back(std::move(value));
   text_.push_back(std::move(text));
 }
@@ -20,70 +21,69 @@ Recorder::Recorder(const Scenario& sc, const Controller& ctrl, bool keep_log, lo
   const StepRecord& s = step_;
   perceived_m_.assign(sc.controller.control_points.size(), kInf);
 
-  // ---- the log's columns, in order
-  column("t_s", [&s] { return s.t_s; });
-  column("status", [&s] { return static_cast<double>(static_cast<int>(s.status)); },
+  // ---- the log's columns, in order (their names: log_columns.hpp)
+  namespace col = log_column;
+  auto vector = [this](std::string_view prefix, auto component) {
+    for (int a = 0; a < 3; ++a) column(col::axis(prefix, a), [component, a] { return component(a); });
+  };
+  column(col::kTime, [&s] { return s.t_s; });
+  column(col::kStatus, [&s] { return static_cast<double>(static_cast<int>(s.status)); },
          [](double v) { return std::string(toString(static_cast<Status>(static_cast<int>(v)))); });
-  for (int j = 0; j < model.dof(); ++j) column("q_" + model.joint(j).name, [&s, j] { return (*s.q)[j]; });
+  for (int j = 0; j < model.dof(); ++j) column(col::jointPosition(model.joint(j).name), [&s, j] { return (*s.q)[j]; });
   for (int j = 0; j < model.dof(); ++j)
-    column("qdot_" + model.joint(j).name, [&s, j] { return s.output->qdot[j]; });
-  for (int a = 0; a < 3; ++a) column(std::string("ee_") + "xyz"[a], [&s, a] { return s.p_B_ee[a]; });
-  for (int a = 0; a < 3; ++a) column(std::string("goal_") + "xyz"[a], [&s, a] { return s.p_B_target[a]; });
-  column("ee_error_m", [&s] { return (s.p_B_target - s.p_B_ee).norm(); });
-  column("waypoint_visit", [&s] { return static_cast<double>(s.waypoint_visit); });
+    column(col::jointVelocity(model.joint(j).name), [&s, j] { return s.output->qdot[j]; });
+  vector(col::kEndEffector, [&s](int a) { return s.p_B_ee[a]; });
+  vector(col::kGoal, [&s](int a) { return s.p_B_target[a]; });
+  column(col::kGoalError, [&s] { return (s.p_B_target - s.p_B_ee).norm(); });
+  column(col::kWaypointVisit, [&s] { return static_cast<double>(s.waypoint_visit); });
   for (int k = 0; k < ctrl.numTasks(); ++k) {
     const auto i = static_cast<std::size_t>(k);
-    column("task_" + ctrl.task(k).name() + "_value", [&s, i] { return s.output->tasks[i].value; });
-    column("task_" + ctrl.task(k).name() + "_active", [&s, i] { return s.output->tasks[i].active ? 1.0 : 0.0; });
+    column(col::taskValue(ctrl.task(k).name()), [&s, i] { return s.output->tasks[i].value; });
+    column(col::taskActive(ctrl.task(k).name()), [&s, i] { return s.output->tasks[i].active ? 1.0 : 0.0; });
   }
   // Per level: the fraction of its task velocity the joint box left it (1: all of it) and the
   // joints the saturation in the null space held at a bound for it.
   for (int l = 0; l < ctrl.numLevels(); ++l) {
     const auto i = static_cast<std::size_t>(l);
-    const std::string p = "level_" + sc.controller.levels[i].name;
-    column(p + "_scale", [&s, i] { return s.output->levels[i].scale; });
-    column(p + "_saturated", [&s, i] { return static_cast<double>(s.output->levels[i].saturated); });
+    const std::string& name = sc.controller.levels[i].name;
+    column(col::levelScale(name), [&s, i] { return s.output->levels[i].scale; });
+    column(col::levelSaturated(name), [&s, i] { return static_cast<double>(s.output->levels[i].saturated); });
   }
   // A stall (ControlOutput::stall): the starved equality task, -1 when none is starved.
-  column("stall", [&s] { return s.output->stall.stalled ? 1.0 : 0.0; });
-  column("stall_task", [&s] { return static_cast<double>(s.output->stall.task); });
+  column(col::kStall, [&s] { return s.output->stall.stalled ? 1.0 : 0.0; });
+  column(col::kStallTask, [&s] { return static_cast<double>(s.output->stall.task); });
   const auto& cps = sc.controller.control_points;
   for (std::size_t i = 0; i < cps.size(); ++i) {
-    const std::string p = "cp_" + cps[i].name;
-    column(p + "_distance_m", [&s, this, i] { return s.obstacles[i].valid ? perceived_m_[i] : kNaN; });
-    for (int a = 0; a < 3; ++a)
-      column(p + "_closest_" + "xyz"[a], [&s, i, a] { return s.obstacles[i].valid ? s.obstacles[i].p_B_obstacle[a] : kNaN; });
-    column(p + "_found", [&s, i] { return s.obstacles[i].valid ? 1.0 : 0.0; });
-    column(p + "_true_distance_m", [&s, i] { return s.true_distances_m[i]; });
-    for (int a = 0; a < 3; ++a) column(p + "_" + "xyz"[a], [&s, i, a] { return s.p_B_control_points[i][a]; });
+    const std::string& name = cps[i].name;
+    column(col::controlPointDistance(name), [&s, this, i] { return s.obstacles[i].valid ? perceived_m_[i] : kNaN; });
+    vector(col::controlPointClosest(name),
+           [&s, i](int a) { return s.obstacles[i].valid ? s.obstacles[i].p_B_obstacle[a] : kNaN; });
+    column(col::controlPointFound(name), [&s, i] { return s.obstacles[i].valid ? 1.0 : 0.0; });
+    column(col::controlPointTrueDistance(name), [&s, i] { return s.true_distances_m[i]; });
+    vector(col::controlPoint(name), [&s, i](int a) { return s.p_B_control_points[i][a]; });
   }
-  column("judge_separation_m", [&s] { return s.separation->distance_m; });
-  for (int a = 0; a < 3; ++a)
-    column(std::string("judge_arm_") + "xyz"[a], [&s, a] {
-      return std::isfinite(s.separation->distance_m) ? s.separation->p_B_arm[a] : kNaN;
-    });
-  for (int a = 0; a < 3; ++a)
-    column(std::string("judge_person_") + "xyz"[a], [&s, a] {
-      return std::isfinite(s.separation->distance_m) ? s.separation->p_B_other[a] : kNaN;
-    });
-  column("judge_approach_mps", [&s] { return s.approach_mps; });
-  column("solver_us", [&s] { return s.solver_us; });
-  column("safety_state", [&s] { return static_cast<double>(static_cast<int>(s.output->safety.state)); },
+  column(col::kJudgeSeparation, [&s] { return s.separation->distance_m; });
+  vector(col::kJudgeArm, [&s](int a) { return std::isfinite(s.separation->distance_m) ? s.separation->p_B_arm[a] : kNaN; });
+  vector(col::kJudgePerson,
+         [&s](int a) { return std::isfinite(s.separation->distance_m) ? s.separation->p_B_other[a] : kNaN; });
+  column(col::kJudgeApproach, [&s] { return s.approach_mps; });
+  column(col::kSolverTime, [&s] { return s.solver_us; });
+  column(col::kSafetyState, [&s] { return static_cast<double>(static_cast<int>(s.output->safety.state)); },
          [](double v) { return std::string(toString(static_cast<SafetyState>(static_cast<int>(v)))); });
-  column("safety_reasons", [&s] { return static_cast<double>(s.output->safety.reasons); },
+  column(col::kSafetyReasons, [&s] { return static_cast<double>(s.output->safety.reasons); },
          [](double v) { return reasonsToString(static_cast<std::uint32_t>(v)); });
   // The inserted task a higher level pushed (kSafetyTaskPushed): its index, written as its name
   // ("none": -1).
   std::vector<std::string> task_names;
   for (int k = 0; k < ctrl.numTasks(); ++k) task_names.push_back(ctrl.task(k).name());
-  column("safety_pushed_task", [&s] { return static_cast<double>(s.output->safety.pushed_task); },
+  column(col::kSafetyPushedTask, [&s] { return static_cast<double>(s.output->safety.pushed_task); },
          [task_names](double v) {
            const int k = static_cast<int>(v);
            return k >= 0 && k < static_cast<int>(task_names.size()) ? task_names[static_cast<std::size_t>(k)]
                                                                       : std::string("none");
          });
-  column("perception_age_s", [&s] { return s.output->safety.perception_age_s; });
-  column("unknown_points", [&s] { return static_cast<double>(s.output->safety.unknown_points); });
+  column(col::kPerceptionAge, [&s] { return s.output->safety.perception_age_s; });
+  column(col::kUnknownPoints, [&s] { return static_cast<double>(s.output->safety.unknown_points); });
   log_ = RunLog(names_, text_);
   if (keep_log_) log_.reserveRows(static_cast<std::size_t>(expected_steps));
   solver_us_.reserve(static_cast<std::size_t>(expected_steps));

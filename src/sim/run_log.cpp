@@ -15,7 +15,7 @@ RunLog::RunLog(std::vector<std::string> columns, std::vector<CellText> text)
                                       std::to_string(text_.size()));
 }
 
-int RunLog::column(const std::string& name) const {
+int RunLog::column(std::string_view name) const {
   for (std::size_t i = 0; i < columns_.size(); ++i)
     if (columns_[i] == name) return static_cast<int>(i);
   return -1;

@@ -62,20 +62,9 @@ std::string RunSummary::toJson() const {
   j["wall_time_s"] = wall_time_s;
   j["real_time_factor"] = wall_time_s > 0 ? duration_s / wall_time_s : 0.0;
   j["closest_approach_s"] = closest_approach_s;
-  j["safety"] = {{"supervised", safety.supervised},  // docs/safety.md
-                 {"refused_steps", safety.refused_steps},
-                 {"stopping_steps", safety.stopping_steps},
-                 {"holding_steps", safety.holding_steps},
-                 {"resuming_steps", safety.resuming_steps},
-                 {"stale_steps", safety.stale_steps},
-                 {"unknown_steps", safety.unknown_steps},
-                 {"stops", safety.stops},
-                 {"first_stop_s", safety.first_stop_s ? json(*safety.first_stop_s) : json(nullptr)},
-                 {"time_stopped_s", safety.time_stopped_s},
-                 {"max_perception_age_s", jsonNumber(safety.max_perception_age_s)},
-                 {"start_wait_s", safety.start_wait_s},
-                 {"reason_steps", reasonCounts(safety.reason_steps)},
-                 {"stop_reasons", reasonCounts(safety.stop_reasons)}};
+  json& js = j["safety"] = fieldsJson(safety);  // docs/safety.md
+  js["reason_steps"] = reasonCounts(safety.reason_steps);
+  js["stop_reasons"] = reasonCounts(safety.stop_reasons);
   j["judge"] = fieldsJson(judge);
   j["coverage"] = {{"enabled", coverage.enabled}, {"radius_m", coverage.radius_m}, {"voxel_m", coverage.voxel_m},
                    {"human_speed_mps", coverage.human_speed_mps}, {"control_points", json::array()}};

@@ -7,14 +7,15 @@
 #include <sstream>
 
 #include "setik/error.hpp"
+#include "setik/sim/log_columns.hpp"
 #include "setik/sim/simulation_run.hpp"
 
 namespace setik::sim {
 
 namespace {
-int needColumn(const RunLog& log, const std::string& name) {
+int needColumn(const RunLog& log, std::string_view name) {
   const int c = log.column(name);
-  if (c < 0) throw Error("run log", name, "column missing (compare needs the recorder's log)");
+  if (c < 0) throw Error("run log", std::string(name), "column missing (compare needs the recorder's log)");
   return c;
 }
 }  // namespace
@@ -37,9 +38,11 @@ ControllerRun measureRun(const Scenario& sc, const RunSummary& s, const RunLog& 
 
   const int dof = sc.model->dof();
   std::vector<int> qdot_col;
-  for (int j = 0; j < dof; ++j) qdot_col.push_back(needColumn(log, "qdot_" + sc.model->joint(j).name));
-  const int ex = needColumn(log, "ee_x"), ey = needColumn(log, "ee_y"), ez = needColumn(log, "ee_z");
-  const int err = needColumn(log, "ee_error_m"), sep = needColumn(log, "judge_separation_m");
+  for (int j = 0; j < dof; ++j) qdot_col.push_back(needColumn(log, log_column::jointVelocity(sc.model->joint(j).name)));
+  const int ex = needColumn(log, log_column::axis(log_column::kEndEffector, 0));
+  const int ey = needColumn(log, log_column::axis(log_column::kEndEffector, 1));
+  const int ez = needColumn(log, log_column::axis(log_column::kEndEffector, 2));
+  const int err = needColumn(log, log_column::kGoalError), sep = needColumn(log, log_column::kJudgeSeparation);
   const double dt = 1.0 / sc.control_rate_hz;
   const long every = std::max(1L, std::lround(sc.control_rate_hz / std::max(1, series_rate_hz)));
   auto ee = [&](std::size_t k) { return Eigen::Vector3d(log.at(k, ex), log.at(k, ey), log.at(k, ez)); };
@@ -178,7 +181,7 @@ std::string CompareResult::toMarkdown() const {
 std::string CompareResult::seriesCsv(std::size_t index) const {
   const CompareScenario& cs = scenarios.at(index);
   std::ostringstream o;
-  o << std::setprecision(9) << "t_s";
+  o << std::setprecision(9) << log_column::kTime;
   for (const ControllerRun& r : cs.controllers) o << "," << toString(r.kind) << "_separation_m," << toString(r.kind) << "_ee_speed_mps";
   o << "\n";
   std::size_t rows = 0;

@@ -46,7 +46,7 @@ class Recorder {
   std::span<const double> solverTimesUs() const { return solver_us_; }
 
  private:
-  void column(std::string name, std::function<double()> value, CellText text = {});
+  void column(std::string_view name, std::function<double()> value, CellText text = {});
 
   const Controller& ctrl_;
   bool keep_log_;

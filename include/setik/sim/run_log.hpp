@@ -5,6 +5,7 @@
 // it stays a number in memory and is written to CSV as the code's name (its CellText).
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace setik::sim {
@@ -22,7 +23,7 @@ class RunLog {
   const std::vector<std::string>& columns() const { return columns_; }
   int numColumns() const { return static_cast<int>(columns_.size()); }
   std::size_t numRows() const { return columns_.empty() ? 0 : data_.size() / columns_.size(); }
-  int column(const std::string& name) const;  // index, -1 when absent
+  int column(std::string_view name) const;  // index, -1 when absent
   // Whether column c is written as names (text) rather than numbers.
   bool isText(int column) const { return static_cast<bool>(text_[static_cast<std::size_t>(column)]); }
   const CellText& cellText(int column) const { return text_[static_cast<std::size_t>(column)]; }

@@ -152,22 +152,44 @@ struct StallSummary {
 
 // Fault handling of a run (docs/safety.md): the SafetySupervisor's states.
 struct SafetySummary {
-  bool supervised = false;             // the SafetySupervisor was in the loop
-  long refused_steps = 0;              // joint state refused (NaN/Inf, jump) or controller error
-  long stopping_steps = 0, holding_steps = 0, resuming_steps = 0;
-  long stale_steps = 0;                // steps with perception stale
-  long unknown_steps = 0;              // steps with a control point's surroundings unknown
-  int stops = 0;                       // entries into Stopping/Holding
-  double time_stopped_s = 0.0;         // in Stopping or Holding
-  std::optional<double> first_stop_s;  // first step of the first stop
+  bool supervised = false;
+  long refused_steps = 0;
+  long stopping_steps = 0;
+  long holding_steps = 0;
+  long resuming_steps = 0;
+  long stale_steps = 0;
+  long unknown_steps = 0;
+  int stops = 0;
+  double time_stopped_s = 0.0;
+  std::optional<double> first_stop_s;
   double max_perception_age_s = 0.0;
   // At rest from the start until the first obstacle data (SafetyState::Waiting); these steps
   // count in none of the fields above.
   double start_wait_s = 0.0;
   // Per reason bit (safety_reason, named by safetyReasonName): the steps it held, and the stops
-  // it was among the causes of (the reasons of a stop's first step).
+  // it was among the causes of (the reasons of a stop's first step); in summary.json as
+  // {reason name: count} of the reasons that occurred.
   std::array<long, safety_reason::kNumSafetyReasons> reason_steps{};
   std::array<int, safety_reason::kNumSafetyReasons> stop_reasons{};
+
+  static constexpr auto fields() {
+    using C = SafetySummary;
+    return std::tuple{
+        Field{"supervised", &C::supervised, "the SafetySupervisor was in the loop"},
+        Field{"refused_steps", &C::refused_steps,
+              "control steps refused: joint state NaN/Inf or jumping, or a controller error"},
+        Field{"stopping_steps", &C::stopping_steps, "control steps stopping"},
+        Field{"holding_steps", &C::holding_steps, "control steps holding at rest"},
+        Field{"resuming_steps", &C::resuming_steps, "control steps resuming"},
+        Field{"stale_steps", &C::stale_steps, "control steps with perception stale"},
+        Field{"unknown_steps", &C::unknown_steps, "control steps with a control point's surroundings unknown"},
+        Field{"stops", &C::stops, "entries into Stopping or Holding"},
+        Field{"first_stop_s", &C::first_stop_s, "the first stop's first step [s] (null: none)"},
+        Field{"time_stopped_s", &C::time_stopped_s, "time in Stopping or Holding [s]"},
+        Field{"max_perception_age_s", &C::max_perception_age_s, "oldest the newest obstacle data got [s]"},
+        Field{"start_wait_s", &C::start_wait_s, "at rest from the start until the first obstacle data [s]"},
+    };
+  }
   // One control step's supervisor outcome (src/sim/safety_summary.cpp).
   void add(double t_s, double dt_s, const SafetyDiagnostics& d);
   bool last_state_stopped_ = false;    // (bookkeeping of add())
@@ -175,17 +197,19 @@ struct SafetySummary {
 
 // The judge's verdict (judge_spec.hpp): true geometry, the judge's own thresholds.
 struct JudgeSummary {
-  double protective_distance_m = 0.0, violation_distance_m = 0.0, moving_speed_mps = 0.0;  // used
-  double min_separation_m = 0.0;       // arm surface to any person, min over the run (inf: none)
+  double protective_distance_m = 0.0;
+  double violation_distance_m = 0.0;
+  double moving_speed_mps = 0.0;
+  double min_separation_m = 0.0;
   double min_separation_at_s = 0.0;
-  long violations = 0;                 // control steps, robot-caused, below violation_distance_m
-  long protective_breaches = 0;        // control steps, robot-caused, below protective_distance_m
-  long person_caused = 0;              // control steps below protective_distance_m, arm not moving toward
+  long violations = 0;
+  long protective_breaches = 0;
+  long person_caused = 0;
   double time_below_protective_s = 0.0;
-  double max_approach_speed_mps = 0.0; // of the arm's closest point, while below protective
-  double min_object_separation_m = 0.0;  // moving links to the static objects (information)
-  long joint_limit_steps = 0;          // a joint beyond its URDF limits
-  long wall_crossing_steps = 0;        // a wall's guarded point beyond the wall's plane
+  double max_approach_speed_mps = 0.0;
+  double min_object_separation_m = 0.0;
+  long joint_limit_steps = 0;
+  long wall_crossing_steps = 0;
 
   static constexpr auto fields() {
     using C = JudgeSummary;

@@ -99,20 +99,21 @@ IndexRange shardRange(int runs, int index, int count);
 struct SweepRun {
   int index = 0;
   std::uint64_t seed = 0;
-  double speed_mps = 0.0;            // the approach speed (peak scripted body-part speed; cell:
-                                     // the fastest person's measured feet-centre peak)
+  // The approach speed: the peak scripted body-part speed; in a cell sweep, the fastest
+  // person's measured feet-centre peak.
+  double speed_mps = 0.0;
   double duration_s = 0.0;
-  double min_distance_m = 0.0;       // perceived, min over control points (inf: never seen)
-  double min_true_distance_m = 0.0;  // truth, min over control points
+  double min_distance_m = 0.0;
+  double min_true_distance_m = 0.0;
   JudgeSummary judge;                // the run's verdict
   long non_finite_commands = 0;
-  int stops = 0;                     // SafetySupervisor stops
+  int stops = 0;
   double time_stopped_s = 0.0;
-  int waypoints_reached = 0;         // visits that reached their waypoint
+  int waypoints_reached = 0;
   int waypoints_started = 0;
-  bool violated() const;
   double wall_time_s = 0.0;
-  std::string error;                 // non-empty: the run threw (counted as a violation)
+  std::string error;
+  bool violated() const;             // judged robot-caused violations, joint limits, walls, or an error
   CellDraw cell;                     // the cell drawn (options.cell.enabled only)
   // Control steps each supervisor reason held (SafetySummary::reason_steps; written in
   // sweep.json for cell sweeps only, by reason name, the non-zero ones).
