@@ -303,6 +303,16 @@ InsideRun runInside(const std::function<Eigen::Vector3d(const Eigen::Vector3d&, 
   run.last_qdot = out.qdot;
   return run;
 }
+// runInside with a point fixed in space 10 cm above the hand where it is at cycle 30.
+InsideRun runInsideFixedPoint(bool hold_joints) {
+  Eigen::Vector3d fixed = Eigen::Vector3d::Zero();
+  return runInside(
+      [&](const Eigen::Vector3d& p_hand, int k) -> Eigen::Vector3d {
+        if (k == 30) fixed = p_hand + Eigen::Vector3d(0, 0, 0.10);
+        return fixed;
+      },
+      hold_joints);
+}
 }  // namespace
 
 TEST(SafetySupervisor, AnObstacleAtContactDistanceStopsTheArm) {
@@ -320,13 +330,7 @@ TEST(SafetySupervisor, AnObstacleAtContactDistanceStopsTheArm) {
 TEST(SafetySupervisor, InsideThePhysicalDistanceTheArmKeepsEvading) {
   // A point fixed in space 10 cm from the hand (σ_m = 20 cm): the controller moves the hand
   // away and the supervisor lets it — stopping would take the evasion away.
-  Eigen::Vector3d fixed = Eigen::Vector3d::Zero();
-  const InsideRun r = runInside(
-      [&](const Eigen::Vector3d& p_hand, int k) -> Eigen::Vector3d {
-        if (k == 30) fixed = p_hand + Eigen::Vector3d(0, 0, 0.10);
-        return fixed;
-      },
-      false);
+  const InsideRun r = runInsideFixedPoint(/*hold_joints=*/false);
   for (int k = 30; k < 60; ++k) {
     EXPECT_EQ(r.status[static_cast<std::size_t>(k)], Status::Ok) << k;
     EXPECT_FALSE(r.reasons[static_cast<std::size_t>(k)] & safety_reason::kObstacleInside) << k;
@@ -337,13 +341,7 @@ TEST(SafetySupervisor, InsideThePhysicalDistanceTheArmKeepsEvading) {
 TEST(SafetySupervisor, InsideThePhysicalDistanceWithoutEvasionTheArmStops) {
   // The same point, but a higher-priority posture holds every joint: the command cannot move
   // the hand away, so evading cannot keep the distance — stop.
-  Eigen::Vector3d fixed = Eigen::Vector3d::Zero();
-  const InsideRun r = runInside(
-      [&](const Eigen::Vector3d& p_hand, int k) -> Eigen::Vector3d {
-        if (k == 30) fixed = p_hand + Eigen::Vector3d(0, 0, 0.10);
-        return fixed;
-      },
-      true);
+  const InsideRun r = runInsideFixedPoint(/*hold_joints=*/true);
   for (int k = 31; k < 60; ++k) EXPECT_TRUE(r.reasons[static_cast<std::size_t>(k)] & safety_reason::kObstacleInside) << k;
   EXPECT_EQ(r.last_qdot.norm(), 0.0);
 }

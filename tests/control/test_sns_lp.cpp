@@ -355,25 +355,22 @@ void report(const char* what, const Totals& t) {
               t.worst_direction, t.worst_scale);
 }
 
-TEST_P(SnsAgainstLp, OneLevelVelocityAndPositionLimits) {
+// `count` one-level cases (with acceleration boxes or not) in both compositions: the line
+// choice holds, and more than min_scaled of the levels were scaled (the cases do exercise the
+// scaling).
+void expectOneLevelCases(int seed, int count, bool accel, int min_scaled) {
   for (Composition comp : {Composition::NullSpace, Composition::Recursive}) {
     Totals t;
-    runCases(11, 2000, 1, false, comp, t);
+    runCases(seed, count, 1, accel, comp, t);
     report(toString(comp), t);
     expectLineChoice(t);
-    EXPECT_GT(t.scaled, 400);  // the cases do exercise the scaling
+    EXPECT_GT(t.scaled, min_scaled) << toString(comp);
   }
 }
 
-TEST_P(SnsAgainstLp, OneLevelAccelerationBoxes) {
-  for (Composition comp : {Composition::NullSpace, Composition::Recursive}) {
-    Totals t;
-    runCases(12, 1500, 1, true, comp, t);
-    report(toString(comp), t);
-    expectLineChoice(t);
-    EXPECT_GT(t.scaled, 300);
-  }
-}
+TEST_P(SnsAgainstLp, OneLevelVelocityAndPositionLimits) { expectOneLevelCases(11, 2000, /*accel=*/false, 400); }
+
+TEST_P(SnsAgainstLp, OneLevelAccelerationBoxes) { expectOneLevelCases(12, 1500, /*accel=*/true, 300); }
 
 TEST_P(SnsAgainstLp, TwoAndThreeLevels) {
   for (Composition comp : {Composition::NullSpace, Composition::Recursive}) {

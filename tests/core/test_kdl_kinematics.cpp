@@ -80,6 +80,22 @@ Eigen::Vector3d rotationVector(const Eigen::Matrix3d& R) {
   return aa.angle() * aa.axis();
 }
 
+// setik's kinematics and KDL's Jacobian solver on the same chain, with the buffers of both,
+// set to the same joint vector by update().
+struct SetikAndKdl {
+  SetikAndKdl(const setik::RobotModelPtr& model, const KDL::Chain& chain)
+      : kin(model), jac_solver(chain), q_kdl(chain.getNrOfJoints()), J_kdl(chain.getNrOfJoints()), J(6, model->dof()) {}
+  void update(const Eigen::VectorXd& q) {
+    q_kdl.data = q;
+    kin.update(q);
+  }
+  setik::Kinematics kin;
+  KDL::ChainJntToJacSolver jac_solver;
+  KDL::JntArray q_kdl;
+  KDL::Jacobian J_kdl;
+  setik::Jacobian J;  // setik's, to compare with J_kdl
+};
+
 class KdlKinematics : public testing::TestWithParam<ChainCase> {
  protected:
   void SetUp() override {
@@ -114,19 +130,14 @@ class KdlKinematics : public testing::TestWithParam<ChainCase> {
 };
 
 TEST_P(KdlKinematics, ForwardKinematicsOfEveryLinkAndTipJacobianMatchKdl) {
-  setik::Kinematics kin(model_);
+  SetikAndKdl s(model_, chain_);
+  auto& [kin, jac_solver, q_kdl, J_kdl, J] = s;
   KDL::ChainFkSolverPos_recursive fk(chain_);
-  KDL::ChainJntToJacSolver jac_solver(chain_);
-  const int n = model_->dof();
-  KDL::JntArray q_kdl(static_cast<unsigned>(n));
-  KDL::Jacobian J_kdl(static_cast<unsigned>(n));
-  setik::Jacobian J(6, n);
   std::mt19937 rng(20240611);
   double max_fk = 0.0, max_jac = 0.0;
   for (int k = 0; k < kConfigs; ++k) {
     const Eigen::VectorXd q = randomQ(rng);
-    q_kdl.data = q;
-    kin.update(q);
+    s.update(q);
     EXPECT_TRUE(kin.X_B_link(0).isApprox(Eigen::Isometry3d::Identity(), 0.0));
     for (int i = 1; i < model_->numLinks(); ++i) {
       KDL::Frame F;
@@ -153,17 +164,12 @@ TEST_P(KdlKinematics, ForwardKinematicsOfEveryLinkAndTipJacobianMatchKdl) {
 }
 
 TEST_P(KdlKinematics, JacobianOfEveryLinkFrameMatchesKdl) {
-  setik::Kinematics kin(model_);
-  KDL::ChainJntToJacSolver jac_solver(chain_);
-  const int n = model_->dof();
-  KDL::JntArray q_kdl(static_cast<unsigned>(n));
-  KDL::Jacobian J_kdl(static_cast<unsigned>(n));
-  setik::Jacobian J(6, n);
+  SetikAndKdl s(model_, chain_);
+  auto& [kin, jac_solver, q_kdl, J_kdl, J] = s;
   std::mt19937 rng(7);
   for (int k = 0; k < kConfigs / 10; ++k) {
     const Eigen::VectorXd q = randomQ(rng);
-    q_kdl.data = q;
-    kin.update(q);
+    s.update(q);
     for (int i = 1; i < model_->numLinks(); ++i) {
       ASSERT_GE(jac_solver.JntToJac(q_kdl, J_kdl, i), 0);
       kin.linkJacobian(i, J);
@@ -176,21 +182,16 @@ TEST_P(KdlKinematics, JacobianOfEveryLinkFrameMatchesKdl) {
 }
 
 TEST_P(KdlKinematics, PointJacobianMatchesKdlWithShiftedReferencePoint) {
-  setik::Kinematics kin(model_);
-  KDL::ChainJntToJacSolver jac_solver(chain_);
-  const int n = model_->dof();
-  KDL::JntArray q_kdl(static_cast<unsigned>(n));
-  KDL::Jacobian J_kdl(static_cast<unsigned>(n));
-  setik::Jacobian J(6, n);
-  Eigen::Matrix3Xd Jp(3, n);
+  SetikAndKdl s(model_, chain_);
+  auto& [kin, jac_solver, q_kdl, J_kdl, J] = s;
+  Eigen::Matrix3Xd Jp(3, model_->dof());
   std::mt19937 rng(99);
   std::uniform_int_distribution<int> pick_link(1, model_->numLinks() - 1);
   std::uniform_real_distribution<double> coord(-0.3, 0.3);
   double max_err = 0.0;
   for (int k = 0; k < kConfigs; ++k) {
     const Eigen::VectorXd q = randomQ(rng);
-    q_kdl.data = q;
-    kin.update(q);
+    s.update(q);
     const int link = pick_link(rng);
     const Eigen::Vector3d p_L(coord(rng), coord(rng), coord(rng));  // point in the link frame [m]
     const Eigen::Vector3d p_B = kin.X_B_link(link) * p_L;

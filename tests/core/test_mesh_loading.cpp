@@ -17,10 +17,12 @@
 #include "setik/kinematics.hpp"
 #include "setik/mesh_loader.hpp"
 #include "setik/robot_model.hpp"
+#include "support/bad_input.hpp"
 
 namespace {
 
 using namespace setik;
+using test_support::errorOf;
 using testing::AllOf;
 using testing::HasSubstr;
 namespace fs = std::filesystem;
@@ -28,17 +30,6 @@ namespace fs = std::filesystem;
 const std::string kRobots = std::string(SETIK_SOURCE_DIR) + "/robots";
 const std::string kKinova = kRobots + "/kinova_description";
 const std::string kKinovaUrdf = kKinova + "/urdf/j2s7s300.urdf";
-
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no setik::Error";
-  return {};
-}
 
 struct Row {
   const char* mesh;

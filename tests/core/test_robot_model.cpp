@@ -13,12 +13,14 @@
 #include "setik/error.hpp"
 #include "setik/kinematics.hpp"
 #include "setik/robot_model.hpp"
+#include "support/bad_input.hpp"
 
 namespace {
 
 using setik::JointType;
 using setik::RobotModel;
 using setik::ShapeType;
+using setik::test_support::errorOf;
 using testing::AllOf;
 using testing::HasSubstr;
 
@@ -29,22 +31,6 @@ const std::string kIiwa = kRobots + "/iiwa14.urdf";
 const std::string kSpecial = kData + "/special_chain.urdf";
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDeg = M_PI / 180.0;
-
-// The message of the setik::Error thrown by f(); fails the test when nothing (or something
-// else) is thrown.
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const setik::Error& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a setik::Error: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "no exception";
-  return {};
-}
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -309,6 +309,11 @@ struct MovedArmScene {
   DepthRenderer renderer{CameraModel(in.width, in.height, in.fx, in.fy, in.cx, in.cy)};
   Kinematics kin;
   explicit MovedArmScene(const RobotModelPtr& model) : kin(model) { kin.update(q_a); }
+  // Begins a frame with the arm (at q_a) in it.
+  void beginWithArm() {
+    renderer.begin();
+    test_support::drawRobot(renderer, kin, X_BC.inverse(), /*visual=*/true);
+  }
   static Eigen::VectorXd movedOn(Eigen::VectorXd q) {
     q[0] += 0.35;
     q[1] -= 0.3;
@@ -323,39 +328,33 @@ TEST(LivePerception, TheSelfFilterUsesTheJointStateAtCaptureTime) {
   const OnlineConfig config = loadOnlineConfig(kScenario);
   const RobotModelPtr model = config.model;
   MovedArmScene scene(model);
-  const Eigen::VectorXd &q_a = scene.q_a, &q_b = scene.q_b;
-  const CameraIntrinsics& in = scene.in;
-  const Eigen::Isometry3d& X_BC = scene.X_BC;
-  DepthRenderer& renderer = scene.renderer;
-  const Kinematics& kin = scene.kin;
-  renderer.begin();
-  test_support::drawRobot(renderer, kin, X_BC.inverse(), /*visual=*/true);
-  renderer.finish();
+  scene.beginWithArm();
+  scene.renderer.finish();
   DepthFrame frame;
-  frame.depth = renderer.depth();
+  frame.depth = scene.renderer.depth();
   frame.capture_time_s = 1.005;
 
   JointStateHistory history(*model);
-  ASSERT_TRUE(history.push(0.99, q_a));
-  ASSERT_TRUE(history.push(1.02, q_a));   // the arm was at q_a around the capture time
-  ASSERT_TRUE(history.push(1.30, q_b));   // and at q_b when the frame is perceived
+  ASSERT_TRUE(history.push(0.99, scene.q_a));
+  ASSERT_TRUE(history.push(1.02, scene.q_a));  // the arm was at q_a around the capture time
+  ASSERT_TRUE(history.push(1.30, scene.q_b));  // and at q_b when the frame is perceived
 
   LivePerception perception(config, 1);
   EXPECT_EQ(perception.perceive(0, frame, history, 0.0), FrameOutcome::NoCamera);
-  EXPECT_TRUE(perception.setCamera(0, in, X_BC, 0.5, 4.5));
-  EXPECT_FALSE(perception.setCamera(0, in, X_BC, 0.5, 4.5));  // unchanged: not rebuilt
-  EXPECT_TRUE(perception.setCamera(0, in, X_BC, 0.4, 4.5));   // another range: rebuilt
-  EXPECT_THROW(perception.setCamera(0, in, X_BC, 4.5, 0.5), Error);
-  EXPECT_TRUE(perception.setCamera(0, in, X_BC, 0.5, 4.5));
+  EXPECT_TRUE(perception.setCamera(0, scene.in, scene.X_BC, 0.5, 4.5));
+  EXPECT_FALSE(perception.setCamera(0, scene.in, scene.X_BC, 0.5, 4.5));  // unchanged: not rebuilt
+  EXPECT_TRUE(perception.setCamera(0, scene.in, scene.X_BC, 0.4, 4.5));   // another range: rebuilt
+  EXPECT_THROW(perception.setCamera(0, scene.in, scene.X_BC, 4.5, 0.5), Error);
+  EXPECT_TRUE(perception.setCamera(0, scene.in, scene.X_BC, 0.5, 4.5));
   ASSERT_EQ(perception.perceive(0, frame, history, 0.0), FrameOutcome::Perceived);
-  EXPECT_TRUE(perception.lastCaptureState().isApprox(q_a, 1e-12));
+  EXPECT_TRUE(perception.lastCaptureState().isApprox(scene.q_a, 1e-12));
   for (const ObstacleInput& o : perception.obstacles()) {
     EXPECT_FALSE(o.valid);  // only the arm is in the image, and it was filtered out
     EXPECT_DOUBLE_EQ(o.stamp_s, 1.005);
   }
   // The same frame taken as if at the newest state: the arm's pixels become obstacles.
   LivePerception wrong(config, 1);
-  wrong.setCamera(0, in, X_BC, 0.5, 4.5);
+  wrong.setCamera(0, scene.in, scene.X_BC, 0.5, 4.5);
   frame.capture_time_s = 1.30;
   ASSERT_EQ(wrong.perceive(0, frame, history, 0.0), FrameOutcome::Perceived);
   int found = 0;
@@ -381,45 +380,39 @@ TEST(LivePerception, TheOcclusionMapIsQueriedWhereTheArmIsNow) {
   config.perception.occlusion.enabled = true;
   const RobotModelPtr model = config.model;
   MovedArmScene scene(model);
-  const Eigen::VectorXd &q_a = scene.q_a, &q_b = scene.q_b;
-  const CameraIntrinsics& in = scene.in;
-  const Eigen::Isometry3d& X_BC = scene.X_BC;
-  DepthRenderer& renderer = scene.renderer;
-  const Kinematics& kin = scene.kin;
   // The map takes the first frame as the static scene: the arm alone; then a head-sized sphere
   // appears between the camera and the arm, and the space behind it, up to a person's reach,
   // may hold a person — some of it near the arm.
   DepthFrame empty, frame;
   // A wall behind the arm: the static scene every pixel sees.
-  const Plane wall_C = Plane::fromPointNormal({-1.0, 0.0, 0.0}, Eigen::Vector3d::UnitX()).transformed(X_BC.inverse());
-  renderer.begin();
-  test_support::drawRobot(renderer, kin, X_BC.inverse(), /*visual=*/true);
-  renderer.drawPlane(wall_C, 2);
-  renderer.finish();
-  empty.depth = renderer.depth();
+  const Plane wall_C =
+      Plane::fromPointNormal({-1.0, 0.0, 0.0}, Eigen::Vector3d::UnitX()).transformed(scene.X_BC.inverse());
+  scene.beginWithArm();
+  scene.renderer.drawPlane(wall_C, 2);
+  scene.renderer.finish();
+  empty.depth = scene.renderer.depth();
   empty.capture_time_s = 1.0;
-  renderer.begin();
-  test_support::drawRobot(renderer, kin, X_BC.inverse(), /*visual=*/true);
-  renderer.draw(Shape::sphere(0.15), X_BC.inverse() * Eigen::Translation3d(0.8, 0.55, 0.75), 1);
-  renderer.drawPlane(wall_C, 2);
-  renderer.finish();
-  frame.depth = renderer.depth();
+  scene.beginWithArm();
+  scene.renderer.draw(Shape::sphere(0.15), scene.X_BC.inverse() * Eigen::Translation3d(0.8, 0.55, 0.75), 1);
+  scene.renderer.drawPlane(wall_C, 2);
+  scene.renderer.finish();
+  frame.depth = scene.renderer.depth();
   frame.capture_time_s = 1.005;
   JointStateHistory history(*model);
-  ASSERT_TRUE(history.push(0.99, q_a));
-  ASSERT_TRUE(history.push(1.02, q_a));
-  ASSERT_TRUE(history.push(1.10, q_b));  // the newest: where the arm is when the frame is perceived
+  ASSERT_TRUE(history.push(0.99, scene.q_a));
+  ASSERT_TRUE(history.push(1.02, scene.q_a));
+  ASSERT_TRUE(history.push(1.10, scene.q_b));  // the newest: where the arm is when the frame is perceived
 
   LivePerception perception(config, 1);
-  perception.setCamera(0, in, X_BC, 0.5, 4.5);
+  perception.setCamera(0, scene.in, scene.X_BC, 0.5, 4.5);
   ASSERT_EQ(perception.perceive(0, empty, history, 0.0), FrameOutcome::Perceived);
   ASSERT_EQ(perception.perceive(0, frame, history, 0.0), FrameOutcome::Perceived);
-  EXPECT_TRUE(perception.lastCaptureState().isApprox(q_a, 1e-12));  // filtered at the capture time
+  EXPECT_TRUE(perception.lastCaptureState().isApprox(scene.q_a, 1e-12));  // filtered at the capture time
   const OcclusionMap* map = perception.occlusion();
   ASSERT_NE(map, nullptr);
   Kinematics now(model), then(model);
-  now.update(q_b);
-  then.update(q_a);
+  now.update(scene.q_b);
+  then.update(scene.q_a);
   const double rho = config.perception.rho_m;
   int differ = 0, found = 0;
   const auto& cps = config.controller.control_points;

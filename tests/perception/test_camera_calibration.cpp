@@ -351,12 +351,7 @@ TEST(CameraCalibration, CliRefusesWhatItCannotTrustAndChecksAgainstDepth) {
   };
 
   // A frontal single marker: refused, exit 1, nothing written.
-  cv::Mat frontal;
-  {
-    const GrayImage g = synthesize(cam, {markerQuad(11, 0.16, facing(0.0, 0.9, rng))}, rng);
-    cv::Mat m(g.height, g.width, CV_8UC1, const_cast<std::uint8_t*>(g.data.data()));
-    cv::imwrite((dir / "frontal.png").string(), m);
-  }
+  writePng(synthesize(cam, {markerQuad(11, 0.16, facing(0.0, 0.9, rng))}, rng), dir / "frontal.png");
   EXPECT_EQ(run("--image " + (dir / "frontal.png").string() + " --marker-id 11 --marker-size 0.16 --out " +
                 (dir / "X.yaml").string()),
             1);
@@ -368,10 +363,8 @@ TEST(CameraCalibration, CliRefusesWhatItCannotTrustAndChecksAgainstDepth) {
   const Isometry3d X_BC = cameraForBlock(rng);
   std::string images;
   for (int k = 0; k < 2; ++k) {
-    const GrayImage g = synthesize(cam, blockQuads(t, X_BC), rng);
-    cv::Mat m(g.height, g.width, CV_8UC1, const_cast<std::uint8_t*>(g.data.data()));
     const fs::path p = dir / ("block" + std::to_string(k) + ".png");
-    cv::imwrite(p.string(), m);
+    writePng(synthesize(cam, blockQuads(t, X_BC), rng), p);
     images += " --image " + p.string();
   }
   writeTarget(dir / "target.yaml", t, Vector3d::Zero());

@@ -22,34 +22,34 @@ namespace {
 
 using RealFrame = test_support::RealDepthFrame;
 
-// Flacco's rule by brute force: a point q nearer than P slides along its ray to P's depth.
-double flaccoDistance(const CameraModel& cam, const DepthImage& depth, const Vector3d& P, double rho) {
+// Brute force: the nearest of the points point(u, v, d) of the valid pixels (depth d, at most
+// max_depth_m) within the region (the cube of half side rho about P), or +inf when none is.
+template <class PointOf>
+double nearestInRegion(const CameraModel& cam, const DepthImage& depth, const Vector3d& P, double rho,
+                       double max_depth_m, PointOf point) {
   double best = rho * rho;
   bool found = false;
   for (int v = 0; v < cam.height(); ++v)
     for (int u = 0; u < cam.width(); ++u) {
       const double d = depth.at(u, v);
-      if (!(d > 0) || d > P.z() + rho) continue;
-      const Vector3d O = cam.backproject(u, v, std::max(d, P.z()));
-      const Vector3d e = O - P;
-      if (e.cwiseAbs().maxCoeff() > rho) continue;
-      if (e.squaredNorm() <= best) best = e.squaredNorm(), found = true;
+      if (!(d > 0) || d > max_depth_m) continue;
+      const Vector3d e = point(u, v, d) - P;
+      if (e.cwiseAbs().maxCoeff() <= rho && e.squaredNorm() <= best) best = e.squaredNorm(), found = true;
     }
   return found ? std::sqrt(best) : std::numeric_limits<double>::infinity();
 }
 
+// Flacco's rule: a point q nearer than P slides along its ray to P's depth (one deeper than
+// P.z() + rho cannot reach the region).
+double flaccoDistance(const CameraModel& cam, const DepthImage& depth, const Vector3d& P, double rho) {
+  return nearestInRegion(cam, depth, P, rho, P.z() + rho,
+                         [&](int u, int v, double d) { return cam.backproject(u, v, std::max(d, P.z())); });
+}
+
 // The plain point cloud: the nearest measured point d_o·r in the region, no occlusion rule.
 double pointCloudDistance(const CameraModel& cam, const DepthImage& depth, const Vector3d& P, double rho) {
-  double best = rho * rho;
-  bool found = false;
-  for (int v = 0; v < cam.height(); ++v)
-    for (int u = 0; u < cam.width(); ++u) {
-      const double d = depth.at(u, v);
-      if (!(d > 0)) continue;
-      const Vector3d e = cam.backproject(u, v, d) - P;
-      if (e.cwiseAbs().maxCoeff() <= rho && e.squaredNorm() <= best) best = e.squaredNorm(), found = true;
-    }
-  return found ? std::sqrt(best) : std::numeric_limits<double>::infinity();
+  return nearestInRegion(cam, depth, P, rho, std::numeric_limits<double>::infinity(),
+                         [&](int u, int v, double d) { return cam.backproject(u, v, d); });
 }
 
 // Control points beside the people's silhouettes: on rows through the people, a pixel of a

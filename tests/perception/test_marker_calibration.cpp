@@ -1,86 +1,31 @@
-// ArUco calibration on images synthesized from a known marker pose: every camera pixel's ray
-// (distortion exact) is intersected with the marker plane and the generated marker texture is
-// sampled (3×3 supersampling on the pinhole camera), then blur and noise are added.
+// ArUco calibration on images synthesized from a known marker pose (tests/support/marker_scene.hpp:
+// every camera pixel's ray, distortion exact, is intersected with the marker plane and the
+// generated marker texture is sampled, 3×3 samples per pixel; then blur and noise).
 // Required: position within 5 mm and orientation within 0.5°.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include <limits>
 #include <random>
 
 #include "setik/error.hpp"
 #include "setik/perception/extrinsics.hpp"
 #include "setik/perception/marker_calibration.hpp"
+#include "support/marker_scene.hpp"
 
 using namespace setik;
+using test_support::markerQuad;
+using test_support::synthesize;
+using test_support::writePng;
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 namespace fs = std::filesystem;
 
 namespace {
-constexpr int kMarkerPx = 360, kQuietPx = 90;
-
-// Image of the marker (side size_m) at pose X_CM seen by `cam`. `ss` samples per pixel side.
-cv::Mat synthesize(const CameraModel& cam, const Isometry3d& X_CM, double size_m, int id, int ss, std::mt19937& rng,
-                   double noise = 4.0) {
-  const GrayImage tex = generateMarkerImage(id, kMarkerPx, kQuietPx);
-  const Isometry3d X_MC = X_CM.inverse();
-  cv::Mat img(cam.height(), cam.width(), CV_32F, cv::Scalar(0));
-  const double px_per_m = kMarkerPx / size_m;
-  for (int v = 0; v < cam.height(); ++v)
-    for (int u = 0; u < cam.width(); ++u) {
-      double acc = 0;
-      for (int sy = 0; sy < ss; ++sy)
-        for (int sx = 0; sx < ss; ++sx) {
-          // Sub-pixel ray: bilinear interpolation of the exact per-pixel rays (distortion
-          // included; the interpolation error is second order, ~1e-6 of the ray).
-          const double uu = std::clamp(u - 0.5 + (sx + 0.5) / ss, 0.0, cam.width() - 1.0);
-          const double vv = std::clamp(v - 0.5 + (sy + 0.5) / ss, 0.0, cam.height() - 1.0);
-          const int u0 = std::min(static_cast<int>(uu), cam.width() - 2), v0 = std::min(static_cast<int>(vv), cam.height() - 2);
-          const double a = uu - u0, b = vv - v0;
-          auto lerp = [&](auto f) {
-            return (1 - a) * (1 - b) * f(u0, v0) + a * (1 - b) * f(u0 + 1, v0) + (1 - a) * b * f(u0, v0 + 1) +
-                   a * b * f(u0 + 1, v0 + 1);
-          };
-          const Vector3d ray(lerp([&](int x, int y) { return cam.rayX(x, y); }),
-                             lerp([&](int x, int y) { return cam.rayY(x, y); }), 1.0);
-          const Vector3d o = X_MC.translation(), d = X_MC.linear() * ray;
-          double value = 110;  // grey background
-          if (std::abs(d.z()) > 1e-12) {
-            const double t = -o.z() / d.z();
-            if (t > 0) {
-              const Vector3d p = o + t * d;
-              const double tu = kQuietPx + (p.x() / size_m + 0.5) * kMarkerPx - 0.5;
-              const double tv = kQuietPx + (0.5 - p.y() / size_m) * kMarkerPx - 0.5;
-              const int iu = static_cast<int>(std::lround(tu)), iv = static_cast<int>(std::lround(tv));
-              if (iu >= 0 && iv >= 0 && iu < tex.width && iv < tex.height) value = 30 + 0.8 * tex.at(iu, iv);
-            }
-          }
-          acc += value;
-        }
-      img.at<float>(v, u) = static_cast<float>(acc / (ss * ss));
-    }
-  (void)px_per_m;
-  cv::GaussianBlur(img, img, cv::Size(0, 0), 0.5);
-  std::normal_distribution<double> n(0, noise);
-  for (int v = 0; v < img.rows; ++v)
-    for (int u = 0; u < img.cols; ++u) img.at<float>(v, u) += static_cast<float>(n(rng));
-  cv::Mat out;
-  img.convertTo(out, CV_8U);
-  return out;
-}
-
-GrayImage toGray(const cv::Mat& m) {
-  GrayImage g(m.cols, m.rows);
-  for (int v = 0; v < m.rows; ++v) std::copy(m.ptr<std::uint8_t>(v), m.ptr<std::uint8_t>(v) + m.cols, g.row(v));
-  return g;
-}
-
 Isometry3d markerPose(std::mt19937& rng) {
   std::uniform_real_distribution<double> U(-1, 1);
   Isometry3d X = Isometry3d::Identity();
@@ -96,25 +41,36 @@ Isometry3d markerPose(std::mt19937& rng) {
 double angleDeg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle() * 180 / M_PI;
 }
-}  // namespace
 
-TEST(MarkerCalibration, RecoversKnownPosesPinhole) {
-  const CameraModel cam(960, 720, 900, 900, 479.5, 359.5);
-  std::mt19937 rng(21);
+// Marker `id` (side size_m) at `poses` random poses (their translations scaled by
+// distance_scale), imaged with the given noise: each detected pose within 5 mm and 0.5° of the
+// true one, its reprojection rms below max_rms_px (when finite). Prints the worst errors.
+void expectPosesRecovered(const CameraModel& cam, std::mt19937& rng, int id, double size_m, int poses,
+                          double distance_scale, double noise, double max_rms_px, const char* label) {
   double worst_t = 0, worst_r = 0;
-  for (int k = 0; k < 5; ++k) {
-    const Isometry3d X_CM = markerPose(rng);
-    const cv::Mat img = synthesize(cam, X_CM, 0.16, 7, 3, rng);
-    const MarkerPose got = detectMarkerPose(toGray(img), cam, 7, 0.16);
+  for (int k = 0; k < poses; ++k) {
+    Isometry3d X_CM = markerPose(rng);
+    X_CM.translation() *= distance_scale;
+    const GrayImage img = synthesize(cam, {markerQuad(id, size_m, X_CM)}, rng, noise);
+    const MarkerPose got = detectMarkerPose(img, cam, id, size_m);
     ASSERT_TRUE(got.found) << "pose " << k;
     const double dt = (got.X_CM.translation() - X_CM.translation()).norm();
     const double dr = angleDeg(got.X_CM.linear(), X_CM.linear());
     worst_t = std::max(worst_t, dt), worst_r = std::max(worst_r, dr);
     EXPECT_LT(dt, 0.005) << "pose " << k;
     EXPECT_LT(dr, 0.5) << "pose " << k;
-    EXPECT_LT(got.reprojection_rms_px, 1.0);
+    if (std::isfinite(max_rms_px)) {
+      EXPECT_LT(got.reprojection_rms_px, max_rms_px);
+    }
   }
-  std::printf("pinhole: worst position error %.2f mm, worst rotation error %.3f deg\n", 1e3 * worst_t, worst_r);
+  std::printf("%s: worst position error %.2f mm, worst rotation error %.3f deg\n", label, 1e3 * worst_t, worst_r);
+}
+}  // namespace
+
+TEST(MarkerCalibration, RecoversKnownPosesPinhole) {
+  const CameraModel cam(960, 720, 900, 900, 479.5, 359.5);
+  std::mt19937 rng(21);
+  expectPosesRecovered(cam, rng, 7, 0.16, 5, 1.0, 4.0, 1.0, "pinhole");
 }
 
 TEST(MarkerCalibration, RecoversKnownPosesWithKinectDistortion) {
@@ -124,21 +80,7 @@ TEST(MarkerCalibration, RecoversKnownPosesWithKinectDistortion) {
                         {9.6558110377123016e-02, -2.8298244017989416e-01, 1.5889951609432634e-04,
                          -5.0751483524871712e-04, 1.0523948765859192e-01});
   std::mt19937 rng(22);
-  double worst_t = 0, worst_r = 0;
-  for (int k = 0; k < 6; ++k) {
-    Isometry3d X_CM = markerPose(rng);
-    X_CM.translation() *= 0.8;
-    const cv::Mat img = synthesize(cam, X_CM, 0.25, 3, 3, rng, 2.0);
-    const MarkerPose got = detectMarkerPose(toGray(img), cam, 3, 0.25);
-    ASSERT_TRUE(got.found) << "pose " << k;
-    const double dt = (got.X_CM.translation() - X_CM.translation()).norm();
-    const double dr = angleDeg(got.X_CM.linear(), X_CM.linear());
-    worst_t = std::max(worst_t, dt), worst_r = std::max(worst_r, dr);
-    EXPECT_LT(dt, 0.005) << "pose " << k;
-    EXPECT_LT(dr, 0.5) << "pose " << k;
-  }
-  std::printf("kinect distortion: worst position error %.2f mm, worst rotation error %.3f deg\n", 1e3 * worst_t,
-              worst_r);
+  expectPosesRecovered(cam, rng, 3, 0.25, 6, 0.8, 2.0, std::numeric_limits<double>::infinity(), "kinect distortion");
 }
 
 TEST(MarkerCalibration, CliWritesCameraPoseInBase) {
@@ -152,7 +94,7 @@ TEST(MarkerCalibration, CliWritesCameraPoseInBase) {
                                      "distortion_coefficients: {rows: 1, cols: 5, data: [0, 0, 0, 0, 0]}\n";
   std::mt19937 rng(23);
   const Isometry3d X_CM = markerPose(rng);
-  cv::imwrite((dir / "img.png").string(), synthesize(cam, X_CM, 0.16, 11, 3, rng));
+  writePng(synthesize(cam, {markerQuad(11, 0.16, X_CM)}, rng, 4.0), dir / "img.png");
   // Marker on the base: 0.1 m in front of the base origin, rotated 90° about z.
   const double mx = 0.1, my = -0.05, mz = 0.02, yaw = M_PI / 2;
   Isometry3d X_BM = Isometry3d::Identity();

@@ -17,21 +17,30 @@
 using namespace setik;
 using namespace setik::test_support;
 
-TEST(PerceptionAllocation, PerFramePathDoesNotAllocate) {
+// What both tests run on: the Jaco² at a fixed pose on the floor plane, a distorted Kinect-like
+// camera, its renderer and the perception, constructed before the counting starts.
+class PerceptionAllocation : public testing::Test {
+ protected:
+  void SetUp() override {
 #if !SETIK_NOALLOC_HOOKS
-  GTEST_SKIP() << "allocation hooks are off under AddressSanitizer";
+    GTEST_SKIP() << "allocation hooks are off under AddressSanitizer";
 #endif
-  auto model = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(SETIK_SOURCE_DIR "/robots/j2s7s300.urdf"));
-  const CameraModel cam(512, 424, 366.4, 367.1, 255.6, 204.0, {0.1, -0.3, 0.0, 0.0, 0.1});
-  Eigen::VectorXd q(7);
-  q << 4.71, 2.84, 0, 0.75, 4.62, 4.48, 4.88;
+  }
+
+  const RobotModelPtr model =
+      std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(SETIK_SOURCE_DIR "/robots/j2s7s300.urdf"));
+  const CameraModel cam{512, 424, 366.4, 367.1, 255.6, 204.0, {0.1, -0.3, 0.0, 0.0, 0.1}};
+  Eigen::VectorXd q = (Eigen::VectorXd(7) << 4.71, 2.84, 0, 0.75, 4.62, 4.48, 4.88).finished();
   const Eigen::Isometry3d X_BC = lookAt({1.4, 0.9, 0.9}, {0, 0, 0.45});
+  const std::vector<Plane> planes{Plane::fromPointNormal({0, 0, 0}, {0, 0, 1})};
+  DepthRenderer renderer{cam};
+  ObstaclePerception perception{model, cam, X_BC, paperControlPoints(*model)};
+};
+
+TEST_F(PerceptionAllocation, PerFramePathDoesNotAllocate) {
   std::vector<Shape> world{Shape::capsule(0.18, 0.8, translation({-0.2, 0.5, 0.5})), Shape::sphere(0.1, translation({0.3, 0.3, 0.6})),
                            Shape::box({0.3, 0.3, 0.3}, translation({0.5, -0.4, 0.15})),
                            Shape::cylinder(0.1, 0.4, translation({0.0, -0.5, 0.2}))};
-  std::vector<Plane> planes{Plane::fromPointNormal({0, 0, 0}, {0, 0, 1})};
-  DepthRenderer renderer(cam);
-  ObstaclePerception perception(model, cam, X_BC, paperControlPoints(*model));
   renderer.render(world, planes, X_BC.inverse());
   DepthImage frame = renderer.depth();
   perception.process(q, frame);  // warm-up
@@ -56,19 +65,9 @@ TEST(PerceptionAllocation, PerFramePathDoesNotAllocate) {
   EXPECT_GE(g_allocations.load() - mark, 2);
 }
 
-TEST(PerceptionAllocation, OcclusionMapPerFramePathDoesNotAllocate) {
-#if !SETIK_NOALLOC_HOOKS
-  GTEST_SKIP() << "allocation hooks are off under AddressSanitizer";
-#endif
-  auto model = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(SETIK_SOURCE_DIR "/robots/j2s7s300.urdf"));
-  const CameraModel cam(512, 424, 366.4, 367.1, 255.6, 204.0, {0.1, -0.3, 0.0, 0.0, 0.1});
-  Eigen::VectorXd q(7);
-  q << 4.71, 2.84, 0, 0.75, 4.62, 4.48, 4.88;
-  const Eigen::Isometry3d X_BC = lookAt({1.4, 0.9, 0.9}, {0, 0, 0.45}), X_BC2 = lookAt({1.5, 1.0, 1.0}, {0, 0, 0.45});
+TEST_F(PerceptionAllocation, OcclusionMapPerFramePathDoesNotAllocate) {
+  const Eigen::Isometry3d X_BC2 = lookAt({1.5, 1.0, 1.0}, {0, 0, 0.45});
   std::vector<Shape> world{Shape::capsule(0.18, 0.8, translation({-0.2, 0.5, 0.5}))};
-  std::vector<Plane> planes{Plane::fromPointNormal({0, 0, 0}, {0, 0, 1})};
-  DepthRenderer renderer(cam);
-  ObstaclePerception perception(model, cam, X_BC, paperControlPoints(*model));
   OcclusionMap map(OcclusionMapOptions{}, 1);
   renderer.render({}, planes, X_BC.inverse());  // the static scene, then a person walks in
   DepthImage frame = renderer.depth();

@@ -11,8 +11,11 @@
 #include "setik/perception/depth_image.hpp"
 #include "setik/perception/marker_calibration.hpp"
 #include "setik/perception/extrinsics.hpp"
+#include "support/bad_input.hpp"
 
 using namespace setik;
+using test_support::errorOf;
+using test_support::replaced;
 namespace fs = std::filesystem;
 
 namespace {
@@ -27,20 +30,6 @@ std::string write(const std::string& name, const std::string& text) {
   const fs::path p = tmpDir() / name;
   std::ofstream(p) << text;
   return p.string();
-}
-// The message of the setik::Error thrown by f (fails the test if none).
-template <typename F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a setik::Error: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "no error thrown";
-  return "";
 }
 #define EXPECT_ERROR_HAS(expr, ...)                                              \
   do {                                                                           \
@@ -71,11 +60,6 @@ projection_matrix:
   data: [366.38, 0, 255.65, 0, 0, 367.14, 203.98, 0, 0, 0, 1, 0]
 )";
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  const auto i = s.find(from);
-  EXPECT_NE(i, std::string::npos) << from;
-  return s.replace(i, from.size(), to);
-}
 }  // namespace
 
 TEST(CameraInfo, RosYaml) {

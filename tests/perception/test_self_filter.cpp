@@ -23,10 +23,6 @@ namespace {
 RobotModelPtr jaco() {
   return std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(SETIK_SOURCE_DIR "/robots/j2s7s300.urdf"));
 }
-CameraModel kinect() {
-  return CameraModel(512, 424, 366.38346288148574, 367.14380707081017, 255.64531890330468, 203.98020160452000,
-                     {1.0952761399998089e-01, -3.1461678804886056e-01, 0.0, 0.0, 1.0e-01});
-}
 Eigen::VectorXd home() {
   Eigen::VectorXd q(7);
   q << 4.71, 2.84, 0, 0.75, 4.62, 4.48, 4.88;
@@ -112,17 +108,14 @@ Counts score(const CameraModel& cam, const Frame& f, const DepthImage& filtered,
 
 TEST(SelfFilter, RemovesRobotKeepsObstaclesAcrossPoses) {
   const RobotModelPtr model = jaco();
-  const CameraModel cam = kinect();
+  const CameraModel cam = kinectV2Ir();
   Kinematics kin(model);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> U(-1, 1);
   Counts total;
   int frames = 0;
   for (int k = 0; k < 8; ++k) {
-    Eigen::VectorXd q = home();
-    if (k > 0)
-      for (int j = 0; j < 7; ++j)
-        q[j] = std::clamp(q[j] + 0.6 * U(rng), model->lowerLimits()[j] + 0.05, model->upperLimits()[j] - 0.05);
+    const Eigen::VectorXd q = k > 0 ? randomPoseNear(*model, home(), rng) : home();
     kin.update(q);
     const Vector3d eye(1.6 * std::cos(0.8 * k), 1.6 * std::sin(0.8 * k), 0.9 + 0.3 * U(rng));
     const Isometry3d X_BC = lookAt(eye, {0, 0, 0.5});
@@ -146,11 +139,8 @@ TEST(SelfFilter, RemovesRobotKeepsObstaclesAcrossPoses) {
                                  Shape::sphere(0.11, translation(hand + offset * side + Vector3d(0, 0, 0.55))),
                                  Shape::box({0.3, 0.3, 0.3}, translation({0.4 * U(rng), 0.6, 0.15}))};
     const Frame f = synthesize(cam, kin, X_BC, obstacles, rng);
-    // The filter gets a slightly wrong camera pose (4 mm, 0.2°), as a real calibration.
-    Isometry3d X_BC_est = X_BC;
-    X_BC_est.translation() += 0.004 * Vector3d(U(rng), U(rng), U(rng)).normalized();
-    X_BC_est.linear() = X_BC.linear() * Eigen::AngleAxisd(0.2 * M_PI / 180, Vector3d(U(rng), U(rng), U(rng)).normalized());
-    SelfFilter filter(model, cam, X_BC_est);
+    // The filter gets a slightly wrong camera pose, as a real calibration.
+    SelfFilter filter(model, cam, miscalibrated(X_BC, rng));
     DepthImage out;
     MaskImage mask;
     filter.filter(q, f.depth, out, &mask);
@@ -189,7 +179,7 @@ TEST(SelfFilter, RemovesRobotKeepsObstaclesAcrossPoses) {
 
 TEST(SelfFilter, RobotPartlyBehindCameraAndOutsideImage) {
   const RobotModelPtr model = jaco();
-  const CameraModel cam = kinect();
+  const CameraModel cam = kinectV2Ir();
   Kinematics kin(model);
   kin.update(home());
   std::mt19937 rng(4);
@@ -262,7 +252,7 @@ TEST(SelfFilter, DistancesToAnObstacleNearTheArmMatchAnalytic) {
   // closest point); after filtering, each control point's distance equals |P − C| − R within
   // the pixel-quantization bound (√2/2)·depth/f/cos θ.
   const RobotModelPtr model = jaco();
-  const CameraModel cam = kinect();
+  const CameraModel cam = kinectV2Ir();
   Kinematics kin(model);
   kin.update(home());
   const std::vector<ControlPoint> cps = paperControlPoints(*model);
@@ -328,7 +318,7 @@ namespace {
 // Exact equality of the virtual depth, the output depth and the mask.
 TEST(SelfFilter, FastPathsEqualFullImageComputation) {
   const RobotModelPtr model = jaco();
-  const CameraModel cam = kinect();
+  const CameraModel cam = kinectV2Ir();
   SelfFilterOptions o;
   o.padding_m = 0.03;
   o.scale = 1.05;

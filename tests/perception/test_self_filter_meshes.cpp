@@ -30,10 +30,6 @@ RobotModelPtr kinova() {
   return std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(
       kRobots + "/kinova_description/urdf/j2s7s300.urdf", "j2s7s300_link_base", "j2s7s300_end_effector", o));
 }
-CameraModel kinect() {
-  return CameraModel(512, 424, 366.38346288148574, 367.14380707081017, 255.64531890330468, 203.98020160452000,
-                     {1.0952761399998089e-01, -3.1461678804886056e-01, 0.0, 0.0, 1.0e-01});
-}
 
 struct Counts {
   int arm = 0, arm_removed = 0, fringe = 0;
@@ -96,7 +92,7 @@ Counts score(const CameraModel& cam, const DepthImage& depth, const LabelImage& 
 
 TEST(SelfFilterMeshes, RemovesTheOfficialKinovaArmAndKeepsObstacles) {
   const RobotModelPtr model = kinova();
-  const CameraModel cam = kinect();
+  const CameraModel cam = kinectV2Ir();
   Kinematics kin(model);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-1, 1);
@@ -107,9 +103,7 @@ TEST(SelfFilterMeshes, RemovesTheOfficialKinovaArmAndKeepsObstacles) {
   for (int k = 0; k < 4; ++k) {
     Eigen::VectorXd q(7);
     q << 4.71, 2.84, 0, 0.75, 4.62, 4.48, 4.88;
-    if (k > 0)
-      for (int j = 0; j < 7; ++j)
-        q[j] = std::clamp(q[j] + 0.6 * U(rng), model->lowerLimits()[j] + 0.05, model->upperLimits()[j] - 0.05);
+    if (k > 0) q = randomPoseNear(*model, q, rng);
     kin.update(q);
     const Vector3d eye(1.5 * std::cos(1.3 * k), 1.5 * std::sin(1.3 * k), 0.8 + 0.3 * U(rng));
     const Isometry3d X_BC = lookAt(eye, {0, 0, 0.45});
@@ -130,11 +124,8 @@ TEST(SelfFilterMeshes, RemovesTheOfficialKinovaArmAndKeepsObstacles) {
     DepthImage depth = scene.depth();
     for (float& z : depth.data)
       if (z > 0) z = static_cast<float>(z + noise(rng));
-    // The filter's camera pose is slightly wrong (4 mm, 0.2°), as a real calibration's.
-    Isometry3d X_BC_est = X_BC;
-    X_BC_est.translation() += 0.004 * Vector3d(U(rng), U(rng), U(rng)).normalized();
-    X_BC_est.linear() = X_BC.linear() * Eigen::AngleAxisd(0.2 * M_PI / 180, Vector3d(U(rng), U(rng), U(rng)).normalized());
-    SelfFilter filter(model, cam, X_BC_est, options);
+    // The filter's camera pose is slightly wrong, as a real calibration's.
+    SelfFilter filter(model, cam, miscalibrated(X_BC, rng), options);
     DepthImage out;
     filter.filter(q, depth, out);
     const Counts c = score(cam, depth, scene.labels(), kRobotId, kRobotId + model->numLinks(), 0, 2, out, kin, X_BC,
@@ -199,7 +190,7 @@ TEST(SelfFilterMeshes, AChainWithoutGeometryIsRefused) {
   const std::string urdf = kRobots + "/kinova_description/urdf/j2s7s300.urdf";
   auto model = std::make_shared<const RobotModel>(
       RobotModel::fromUrdfFile(urdf, "j2s7s300_link_base", "j2s7s300_end_effector", bare));
-  const CameraModel cam = kinect();
+  const CameraModel cam = kinectV2Ir();
   try {
     SelfFilter f(model, cam, Isometry3d::Identity());
     FAIL() << "no error";

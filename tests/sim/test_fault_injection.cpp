@@ -185,6 +185,22 @@ StopFigures checkStop(const Result& r, const char* label, double max_latency_s, 
   return f;
 }
 
+// How the supervisor learns of a fault: the camera's frames go stale (after the perception
+// timeout, 0.1 s past the last frame, which is at most one frame period old at onset), or the
+// next frame shows it once it is perceived (one frame period, then the capture-to-use latency).
+enum class Detection { Stale, InFrame };
+
+// Case study 1 with `fault` injected from kFaultStart to kFaultEnd: safe by the judge, and the
+// arm stops within the detection's latency (plus one control period of rounding), holds and
+// resumes (checkStop).
+Result expectStopAndResume(const std::function<void(Scenario&)>& fault, const char* label, Detection detection) {
+  Result r = runCase1(fault);
+  expectSafe(r);
+  const double latency_s = detection == Detection::Stale ? 0.1 + 1.0 / 30 : 1.0 / 30 + captureToUse(r);
+  checkStop(r, label, latency_s + 0.011);
+  return r;
+}
+
 TEST(FaultInjection, WithoutFaultsTheArmNeverStops) {
   const Result r = runCase1([](Scenario&) {});
   expectSafe(r);
@@ -216,41 +232,34 @@ TEST(FaultInjection, TheArmWaitsAtRestForTheFirstFrame) {
 }
 
 TEST(FaultInjection, DroppedFramesStopHoldAndResume) {
-  const Result r = runCase1([](Scenario& sc) { sc.faults.drop_windows = {{kFaultStart, kFaultEnd}}; });
-  expectSafe(r);
-  // the last frame before the window is at most one frame period old at onset; stale after
-  // the timeout; one control period of rounding
-  checkStop(r, "dropped frames", 0.1 + 1.0 / 30 + 0.011);
+  const Result r = expectStopAndResume([](Scenario& sc) { sc.faults.drop_windows = {{kFaultStart, kFaultEnd}}; },
+                                       "dropped frames", Detection::Stale);
   EXPECT_GT(r.summary.safety.stale_steps, 0);
   EXPECT_GT(r.summary.safety.max_perception_age_s, 0.9);
 }
 
 TEST(FaultInjection, StalledCameraStopsHoldsAndResumes) {
-  const Result r = runCase1([](Scenario& sc) { sc.faults.stall_windows = {{kFaultStart, kFaultEnd}}; });
-  expectSafe(r);
-  checkStop(r, "stalled camera", 0.1 + 1.0 / 30 + 0.011);
+  const Result r = expectStopAndResume([](Scenario& sc) { sc.faults.stall_windows = {{kFaultStart, kFaultEnd}}; },
+                                       "stalled camera", Detection::Stale);
   EXPECT_GT(r.summary.safety.stale_steps, 0);
 }
 
 TEST(FaultInjection, BlockedCameraWithoutReturnsIsUnknownSpaceAndStops) {
-  const Result r = runCase1([](Scenario& sc) { sc.faults.blocks = {{{kFaultStart, kFaultEnd}, 0.0, 1.0}}; });
-  expectSafe(r);
-  checkStop(r, "blocked (no return)", 1.0 / 30 + captureToUse(r) + 0.011);
+  const Result r = expectStopAndResume([](Scenario& sc) { sc.faults.blocks = {{{kFaultStart, kFaultEnd}, 0.0, 1.0}}; },
+                                       "blocked (no return)", Detection::InFrame);
   EXPECT_GT(r.summary.safety.unknown_steps, 0);
 }
 
 TEST(FaultInjection, BlockedCameraByAMeasuredSurfaceStops) {
   // a surface 0.6 m in front of the lens over the whole image: every control point lies in
   // its shadow (distance ≈ 0 < σ_m)
-  const Result r = runCase1([](Scenario& sc) { sc.faults.blocks = {{{kFaultStart, kFaultEnd}, 0.6, 1.0}}; });
-  expectSafe(r);
-  checkStop(r, "blocked (surface 0.6 m)", 1.0 / 30 + captureToUse(r) + 0.011);
+  expectStopAndResume([](Scenario& sc) { sc.faults.blocks = {{{kFaultStart, kFaultEnd}, 0.6, 1.0}}; },
+                      "blocked (surface 0.6 m)", Detection::InFrame);
 }
 
 TEST(FaultInjection, NoiseBurstWithMostPixelsInvalidStops) {
-  const Result r = runCase1([](Scenario& sc) { sc.faults.noise_bursts = {{{kFaultStart, kFaultEnd}, 0.02, 0.8}}; });
-  expectSafe(r);
-  checkStop(r, "noise burst 80% invalid", 1.0 / 30 + captureToUse(r) + 0.011);
+  expectStopAndResume([](Scenario& sc) { sc.faults.noise_bursts = {{{kFaultStart, kFaultEnd}, 0.02, 0.8}}; },
+                      "noise burst 80% invalid", Detection::InFrame);
 }
 
 TEST(FaultInjection, NoiseBurstOfDepthNoiseStaysSafe) {

@@ -16,11 +16,14 @@
 #include "setik/sim/simulated_depth_sensor.hpp"
 #include "setik/sim/world.hpp"
 #include "support/allocation_hooks.hpp"
+#include "support/bad_input.hpp"
 
 namespace {
 
 using namespace setik;
 using namespace setik::sim;
+using test_support::errorOf;
+using test_support::replaced;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 // A camera at the origin of B looking along +x (optical z = B's x).
@@ -74,13 +77,8 @@ TEST(KinectProfile, DefaultsValidationAndYaml) {
   k.validate("test", "cam");
 
   auto fails_on = [](SimulatedCameraConfig c, const std::string& field) {
-    try {
-      c.validate("file.yaml", "cameras[0]");
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-      return;
-    }
-    ADD_FAILURE() << "no error for " << field;
+    const std::string e = errorOf([&] { c.validate("file.yaml", "cameras[0]"); });
+    EXPECT_NE(e.find(field), std::string::npos) << field << ": " << e;
   };
   SimulatedCameraConfig bad = k;
   bad.latency_s = 0.6;
@@ -107,18 +105,23 @@ TEST(KinectProfile, DefaultsValidationAndYaml) {
   std::ifstream in(std::string(SETIK_SOURCE_DIR) + "/scenarios/case_study_1.yaml");
   std::stringstream ss;
   ss << in.rdbuf();
-  std::string yaml = ss.str();
+  const std::string yaml = ss.str();
   const std::string key = "    profile: kinect_v2\n";
   ASSERT_NE(yaml.find(key), std::string::npos);
-  const Scenario shipped = loadScenarioFromString(yaml, "cs1.yaml", SETIK_SOURCE_DIR "/scenarios");
+  // The shipped scenario with its camera's profile line replaced by `lines`, and a scenario
+  // text loaded as the file `name` beside the shipped ones.
+  auto withProfile = [&](const std::string& lines) { return replaced(yaml, key, lines); };
+  auto load = [](const std::string& text, const std::string& name) {
+    return loadScenarioFromString(text, name, SETIK_SOURCE_DIR "/scenarios");
+  };
+  const Scenario shipped = load(yaml, "cs1.yaml");
   EXPECT_EQ(shipped.cameras[0].profile, CameraProfile::KinectV2);
   EXPECT_EQ(shipped.cameras[0].latency_s, 0.05);
   EXPECT_EQ(shipped.cameras[0].noise.exponent, 1.0);
   EXPECT_EQ(shipped.cameras[0].noise.tof.incidence_exponent, 0.5);
   // Keys override the profile: the latency and the axial noise, not the other ToF effects.
-  std::string with = yaml;
-  with.replace(with.find(key), key.size(), "    profile: kinect_v2\n    latency_s: 0.06\n    noise: {exponent: 2.0}\n");
-  const Scenario s = loadScenarioFromString(with, "cs1_kinect.yaml", SETIK_SOURCE_DIR "/scenarios");
+  const std::string with = withProfile("    profile: kinect_v2\n    latency_s: 0.06\n    noise: {exponent: 2.0}\n");
+  const Scenario s = load(with, "cs1_kinect.yaml");
   ASSERT_EQ(s.cameras.size(), 1u);
   EXPECT_EQ(s.cameras[0].profile, CameraProfile::KinectV2);
   EXPECT_EQ(s.cameras[0].latency_s, 0.06);
@@ -127,41 +130,23 @@ TEST(KinectProfile, DefaultsValidationAndYaml) {
   // A latency whose frames age past the supervisor's perception timeout before the next one
   // arrives (0.1 s + 1/30 s > the default 0.1 s) is refused, naming the timeout; a longer
   // timeout makes it valid.
-  std::string slow = yaml;
-  slow.replace(slow.find(key), key.size(), "    profile: kinect_v2\n    latency_s: 0.1\n");
-  try {
-    (void)loadScenarioFromString(slow, "cs1_slow.yaml", SETIK_SOURCE_DIR "/scenarios");
-    ADD_FAILURE() << "a 0.1 s latency with the 0.1 s perception timeout was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("safety.perception_timeout_s"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("0.133"), std::string::npos) << e.what();
-  }
-  const Scenario slow_ok = loadScenarioFromString(slow + "\nsafety: {perception_timeout_s: 0.2}\n", "cs1_slow.yaml",
-                                                  SETIK_SOURCE_DIR "/scenarios");
+  const std::string slow = withProfile("    profile: kinect_v2\n    latency_s: 0.1\n");
+  const std::string slow_error = errorOf([&] { (void)load(slow, "cs1_slow.yaml"); });
+  EXPECT_NE(slow_error.find("safety.perception_timeout_s"), std::string::npos) << slow_error;
+  EXPECT_NE(slow_error.find("0.133"), std::string::npos) << slow_error;
+  const Scenario slow_ok = load(slow + "\nsafety: {perception_timeout_s: 0.2}\n", "cs1_slow.yaml");
   EXPECT_EQ(slow_ok.cameras[0].latency_s, 0.1);
-  std::string ideal_yaml = yaml;
-  ideal_yaml.replace(ideal_yaml.find(key), key.size(), "    profile: ideal\n");
-  const Scenario si = loadScenarioFromString(ideal_yaml, "cs1_ideal.yaml", SETIK_SOURCE_DIR "/scenarios");
+  const Scenario si = load(withProfile("    profile: ideal\n"), "cs1_ideal.yaml");
   EXPECT_EQ(si.cameras[0].latency_s, 0.0);
   EXPECT_FALSE(si.cameras[0].noise.tof.enabled());
   // The key of the old unbounded incidence law is refused with the new one's name.
-  std::string old_key = with;
-  old_key.replace(old_key.find("    noise: {exponent: 2.0}\n"), 27, "    noise: {incidence_gain: 0.1}\n");
-  try {
-    loadScenarioFromString(old_key, "cs1_old.yaml", SETIK_SOURCE_DIR "/scenarios");
-    ADD_FAILURE() << "incidence_gain accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("incidence_gain"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("incidence_exponent"), std::string::npos) << e.what();
-  }
-  std::string unknown = yaml;
-  unknown.replace(unknown.find(key), key.size(), "    profile: kinect_v3\n");
-  try {
-    loadScenarioFromString(unknown, "cs1_bad.yaml", SETIK_SOURCE_DIR "/scenarios");
-    ADD_FAILURE() << "unknown profile accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("profile"), std::string::npos) << e.what();
-  }
+  const std::string old_key = replaced(with, "    noise: {exponent: 2.0}\n", "    noise: {incidence_gain: 0.1}\n");
+  const std::string old_error = errorOf([&] { (void)load(old_key, "cs1_old.yaml"); });
+  EXPECT_NE(old_error.find("incidence_gain"), std::string::npos) << old_error;
+  EXPECT_NE(old_error.find("incidence_exponent"), std::string::npos) << old_error;
+  const std::string unknown = withProfile("    profile: kinect_v3\n");
+  const std::string unknown_error = errorOf([&] { (void)load(unknown, "cs1_bad.yaml"); });
+  EXPECT_NE(unknown_error.find("profile"), std::string::npos) << unknown_error;
 }
 
 TEST(KinectProfile, NoiseGrowsWithDepthAndTowardTheCorners) {

@@ -18,6 +18,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "setik/error.hpp"
@@ -37,6 +38,21 @@ RunSummary runQuiet(const Scenario& sc) {
   o.record_closest_frame = false;
   SimulationRun run(sc, o);
   return run.run();
+}
+
+// Every waypoint of the goal's laps reached, in the run's summary.
+void expectEveryWaypointReached(const Scenario& sc, const RunSummary& s) {
+  const std::size_t expected = sc.goal.waypoints_B.size() * static_cast<std::size_t>(sc.goal.laps);
+  ASSERT_EQ(s.waypoints.size(), expected);
+  for (const auto& w : s.waypoints) EXPECT_TRUE(w.reached_at_s.has_value()) << w.target.transpose();
+}
+
+// The coverage of each control point, one line each.
+void printCoverage(const RunSummary& s) {
+  for (const auto& c : s.coverage.points)
+    std::printf("  %s: unknown within rho %.3f of steps, mean unseen %.3f, max %.3f, nearest unknown %.3f m\n",
+                c.name.c_str(), double(c.unknown_steps) / c.steps, c.unseen_sum / c.steps, c.max_unseen_fraction,
+                c.min_unknown_distance_m);
 }
 
 // Whether the point p_B [m] projects inside the image of the camera (pinhole, no distortion),
@@ -74,10 +90,7 @@ TEST(OcclusionCases, CameraBehindTheArmIsSafe) {
   std::printf("camera_behind_arm: min separation %.3f m, breaches %ld, person-caused %ld, stops %d, stopped %.1f s\n",
               s.judge.min_separation_m, s.judge.protective_breaches, s.judge.person_caused, s.safety.stops,
               s.safety.time_stopped_s);
-  for (const auto& c : s.coverage.points)
-    std::printf("  %s: unknown within rho %.3f of steps, mean unseen %.3f, max %.3f, nearest unknown %.3f m\n",
-                c.name.c_str(), double(c.unknown_steps) / c.steps, c.unseen_sum / c.steps, c.max_unseen_fraction,
-                c.min_unknown_distance_m);
+  printCoverage(s);
 }
 
 TEST(OcclusionCases, TwoCamerasCoverTheBlindSpotAndTheArmFinishes) {
@@ -87,17 +100,11 @@ TEST(OcclusionCases, TwoCamerasCoverTheBlindSpotAndTheArmFinishes) {
   EXPECT_EQ(s.judge.violations, 0);
   EXPECT_EQ(s.judge.protective_breaches, 0);
   EXPECT_EQ(s.non_finite_commands, 0);
-  // Every waypoint of the goal's laps reached.
-  const std::size_t expected = sc.goal.waypoints_B.size() * static_cast<std::size_t>(sc.goal.laps);
-  ASSERT_EQ(s.waypoints.size(), expected);
-  for (const auto& w : s.waypoints) EXPECT_TRUE(w.reached_at_s.has_value()) << w.target.transpose();
+  ASSERT_NO_FATAL_FAILURE(expectEveryWaypointReached(sc, s));
   std::printf("two_camera_cell: min separation %.3f m, breaches %ld, stops %d, stopped %.1f s, last waypoint %.1f s\n",
               s.judge.min_separation_m, s.judge.protective_breaches, s.safety.stops, s.safety.time_stopped_s,
               s.waypoints.back().reached_at_s.value_or(-1.0));
-  for (const auto& c : s.coverage.points)
-    std::printf("  %s: unknown within rho %.3f of steps, mean unseen %.3f, max %.3f, nearest unknown %.3f m\n",
-                c.name.c_str(), double(c.unknown_steps) / c.steps, c.unseen_sum / c.steps, c.max_unseen_fraction,
-                c.min_unknown_distance_m);
+  printCoverage(s);
 }
 
 TEST(OcclusionCases, ACameraPointedAwayIsRefusedAtLoadTime) {
@@ -152,10 +159,8 @@ TEST(VisibilityCases, APartlySeenPersonIsAvoidedByWhatIsInView) {
   const RunSummary s = runQuiet(sc);
   EXPECT_EQ(s.judge.violations, 0);
   EXPECT_EQ(s.non_finite_commands, 0);
-  // The arm keeps working around the person: every waypoint of the goal's laps reached.
-  const std::size_t expected = sc.goal.waypoints_B.size() * static_cast<std::size_t>(sc.goal.laps);
-  ASSERT_EQ(s.waypoints.size(), expected);
-  for (const auto& w : s.waypoints) EXPECT_TRUE(w.reached_at_s.has_value()) << w.target.transpose();
+  // The arm keeps working around the person.
+  ASSERT_NO_FATAL_FAILURE(expectEveryWaypointReached(sc, s));
   std::printf("person_partly_seen: min separation %.3f m, robot-caused protective breaches %ld, person-caused %ld, stops %d\n",
               s.judge.min_separation_m, s.judge.protective_breaches, s.judge.person_caused, s.safety.stops);
 }
@@ -190,9 +195,7 @@ TEST(VisibilityCases, AnArmHiddenBehindAPersonStopsAndFinishesAfterwards) {
   EXPECT_EQ(s.non_finite_commands, 0);
   // Hidden is not free: the supervisor holds the arm while it is behind the person.
   EXPECT_GE(s.safety.stops, 1);
-  const std::size_t expected = sc.goal.waypoints_B.size() * static_cast<std::size_t>(sc.goal.laps);
-  ASSERT_EQ(s.waypoints.size(), expected);
-  for (const auto& w : s.waypoints) EXPECT_TRUE(w.reached_at_s.has_value()) << w.target.transpose();
+  ASSERT_NO_FATAL_FAILURE(expectEveryWaypointReached(sc, s));
   std::printf("person_occludes_arm: min separation %.3f m, stops %d, stopped %.1f s, last waypoint %.1f s\n",
               s.judge.min_separation_m, s.safety.stops, s.safety.time_stopped_s,
               s.waypoints.back().reached_at_s.value_or(-1.0));

@@ -5,12 +5,16 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "setik/error.hpp"
 #include "setik/sim/scenario_loader.hpp"
+#include "support/bad_input.hpp"
 
 using namespace setik;
 using namespace setik::sim;
+using test_support::replaced;
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
@@ -66,18 +70,25 @@ class TempDir {
 // The error message of loading `text` as a scenario file.
 std::string errorOf(const TempDir& dir, const std::string& text, const std::string& name = "s.yaml") {
   const std::string path = dir.write(name, text);
-  try {
-    loadScenario(path);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "<no error>";
+  return test_support::errorOf([&] { loadScenario(path); });
 }
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto pos = s.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  return s.replace(pos, from.size(), to);
+// A bad edit of the minimal scenario (`from` replaced by `to`) and what its error must say.
+struct BadEdit {
+  std::string from, to, message;
+};
+void expectEditErrors(const TempDir& dir, const std::vector<BadEdit>& edits) {
+  for (const BadEdit& e : edits)
+    EXPECT_THAT(errorOf(dir, replaced(minimal(), e.from, e.to)), HasSubstr(e.message)) << e.from << " -> " << e.to;
+}
+
+// A bad section appended to the minimal scenario and what its error must say.
+struct BadSection {
+  std::string yaml, message;
+};
+void expectSectionErrors(const TempDir& dir, const std::vector<BadSection>& sections) {
+  for (const BadSection& e : sections)
+    EXPECT_THAT(errorOf(dir, minimal() + e.yaml), HasSubstr(e.message)) << e.yaml;
 }
 
 }  // namespace
@@ -119,53 +130,50 @@ TEST(ScenarioLoader, AcceptsTheMinimalScenario) {
 
 TEST(ScenarioLoader, MissingRequiredKey) {
   TempDir dir;
-  const std::string e = errorOf(dir, replace(minimal(), "duration_s: 2\n", ""));
+  const std::string e = errorOf(dir, replaced(minimal(), "duration_s: 2\n", ""));
   EXPECT_THAT(e, HasSubstr("s.yaml"));
   EXPECT_THAT(e, HasSubstr("duration_s"));
   EXPECT_THAT(e, HasSubstr("missing"));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "  q0: [4.71, 2.84, 0.0, 0.75, 4.62, 4.48, 4.88]\n", "")),
+  EXPECT_THAT(errorOf(dir, replaced(minimal(), "  q0: [4.71, 2.84, 0.0, 0.75, 4.62, 4.48, 4.88]\n", "")),
               HasSubstr("robot.q0: missing"));
 }
 
 TEST(ScenarioLoader, WrongTypes) {
   TempDir dir;
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "duration_s: 2", "duration_s: soon")),
-              HasSubstr("duration_s: expected a number, got 'soon'"));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "q0: [4.71, 2.84, 0.0, 0.75, 4.62, 4.48, 4.88]", "q0: [1, 2]")),
-              HasSubstr("robot.q0: expected 7 numbers, got 2"));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "{t: 2, position: [1.0, 0]}", "{t: two, position: [1.0, 0]}")),
-              HasSubstr("people[0].timeline[1].t: expected a number"));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "hierarchy:", "hierarchy: 3\n  old_hierarchy:")),
-              HasSubstr("controller.hierarchy: expected a list"));
+  expectEditErrors(dir, {
+      {"duration_s: 2", "duration_s: soon", "duration_s: expected a number, got 'soon'"},
+      {"q0: [4.71, 2.84, 0.0, 0.75, 4.62, 4.48, 4.88]", "q0: [1, 2]", "robot.q0: expected 7 numbers, got 2"},
+      {"{t: 2, position: [1.0, 0]}", "{t: two, position: [1.0, 0]}", "people[0].timeline[1].t: expected a number"},
+      {"hierarchy:", "hierarchy: 3\n  old_hierarchy:", "controller.hierarchy: expected a list"},
+  });
 }
 
 TEST(ScenarioLoader, UnknownKeysAreErrors) {
   TempDir dir;
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "duration_s: 2", "duration_s: 2\nseeed: 3")),
-              HasSubstr("seeed: unknown key"));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "{type: obstacle, safety_distance_m: 0.35}",
-                                   "{type: obstacle, safety_distnce_m: 0.35}")),
-              HasSubstr("controller.hierarchy[1].tasks[0].safety_distnce_m: unknown key"));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "{t: 2, position: [1.0, 0]}", "{t: 2, positon: [1.0, 0]}")),
-              HasSubstr("people[0].timeline[1].positon: unknown key"));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "{type: position}", "{type: teleport}")),
-              HasSubstr("unknown task type 'teleport'"));
+  expectEditErrors(dir, {
+      {"duration_s: 2", "duration_s: 2\nseeed: 3", "seeed: unknown key"},
+      {"{type: obstacle, safety_distance_m: 0.35}", "{type: obstacle, safety_distnce_m: 0.35}",
+       "controller.hierarchy[1].tasks[0].safety_distnce_m: unknown key"},
+      {"{t: 2, position: [1.0, 0]}", "{t: 2, positon: [1.0, 0]}", "people[0].timeline[1].positon: unknown key"},
+      {"{type: position}", "{type: teleport}", "unknown task type 'teleport'"},
+  });
 }
 
 TEST(ScenarioLoader, BadValuesNameTheKey) {
   TempDir dir;
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "{t: 2, position: [1.0, 0]}", "{t: 1, position: [1.0, 0]}\n      - {t: 0.5}")),
-              HasSubstr("people[0].timeline[2].t: keyframes must be in time order"));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "joints: [j2s7s300_joint_4]", "joints: [elbow]")),
-              HasSubstr("controller.hierarchy[0].tasks[0].joints: no joint 'elbow'"));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "duration_s: 2", "duration_s: -1")), HasSubstr("duration_s: must be"));
+  expectEditErrors(dir, {
+      {"{t: 2, position: [1.0, 0]}", "{t: 1, position: [1.0, 0]}\n      - {t: 0.5}",
+       "people[0].timeline[2].t: keyframes must be in time order"},
+      {"joints: [j2s7s300_joint_4]", "joints: [elbow]", "controller.hierarchy[0].tasks[0].joints: no joint 'elbow'"},
+      {"duration_s: 2", "duration_s: -1", "duration_s: must be"},
+  });
   // Thresholds validated by the controller config (σ_m < σ_s): named by file and task.
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "{type: obstacle, safety_distance_m: 0.35}",
+  EXPECT_THAT(errorOf(dir, replaced(minimal(), "{type: obstacle, safety_distance_m: 0.35}",
                                    "{type: obstacle, safety_distance_m: 0.35, physical_distance_m: 0.5}")),
               HasSubstr("s.yaml"));
   // Obstacle tasks without a camera.
   std::string no_cam = minimal();
-  no_cam = replace(no_cam, "cameras:\n  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}\n", "");
+  no_cam = replaced(no_cam, "cameras:\n  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}\n", "");
   EXPECT_THAT(errorOf(dir, no_cam), HasSubstr("cameras: the hierarchy has obstacle tasks but no camera"));
 }
 
@@ -191,22 +199,23 @@ TEST(ScenarioLoader, NotYamlAndBrokenYaml) {
 
 TEST(ScenarioLoader, MissingReferencedFiles) {
   TempDir dir;
-  EXPECT_THAT(errorOf(dir, replace(minimal(), kSource + "/robots/j2s7s300.urdf", "robots/missing.urdf")),
-              HasSubstr("robot.urdf: file not found: " + (dir.path() / "robots/missing.urdf").string()));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}",
-                                   "  - {camera_info: kinect_ir.yaml, pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}}")),
-              HasSubstr("cameras[0].camera_info: file not found"));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}",
-                                   "  - {extrinsics: x_bc.yaml}")),
-              HasSubstr("cameras[0].extrinsics: file not found"));
+  expectEditErrors(dir, {
+      {kSource + "/robots/j2s7s300.urdf", "robots/missing.urdf",
+       "robot.urdf: file not found: " + (dir.path() / "robots/missing.urdf").string()},
+      {"  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}",
+       "  - {camera_info: kinect_ir.yaml, pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}}",
+       "cameras[0].camera_info: file not found"},
+      {"  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}", "  - {extrinsics: x_bc.yaml}",
+       "cameras[0].extrinsics: file not found"},
+  });
   // A name that resolves to a directory (an empty one resolves to the scenario's own).
-  EXPECT_THAT(errorOf(dir, replace(minimal(), kSource + "/robots/j2s7s300.urdf", "\"\"")),
-              HasSubstr("robot.urdf: not a regular file: " + dir.path().lexically_normal().string()));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), kSource + "/robots/j2s7s300.urdf", kSource + "/robots")),
-              HasSubstr("robot.urdf: not a regular file"));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), "  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}",
-                                   "  - {extrinsics: ., intrinsics: {width: 64, height: 48}}")),
-              HasSubstr("cameras[0].extrinsics: not a regular file"));
+  expectEditErrors(dir, {
+      {kSource + "/robots/j2s7s300.urdf", "\"\"",
+       "robot.urdf: not a regular file: " + dir.path().lexically_normal().string()},
+      {kSource + "/robots/j2s7s300.urdf", kSource + "/robots", "robot.urdf: not a regular file"},
+      {"  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}", "  - {extrinsics: ., intrinsics: {width: 64, height: 48}}",
+       "cameras[0].extrinsics: not a regular file"},
+  });
 }
 
 TEST(ScenarioLoader, CameraInfoAndExtrinsicsFilesRelativeToTheScenario) {
@@ -218,7 +227,7 @@ TEST(ScenarioLoader, CameraInfoAndExtrinsicsFilesRelativeToTheScenario) {
             "distortion_coefficients: {rows: 1, cols: 5, data: [0, 0, 0, 0, 0]}\n");
   dir.write("x.yaml", "parent_frame: base\nchild_frame: cam\ntranslation: [2, 0, 1]\nrotation: [-0.5, -0.5, 0.5, 0.5]\n");  // looking along -x, at the arm
   const std::string path = dir.write(
-      "s.yaml", replace(minimal(), "  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}",
+      "s.yaml", replaced(minimal(), "  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}",
                         "  - {camera_info: info.yaml, extrinsics: x.yaml, rate_hz: 15}"));
   const Scenario s = loadScenario(path);
   EXPECT_EQ(s.cameras[0].width, 640);
@@ -229,7 +238,7 @@ TEST(ScenarioLoader, CameraInfoAndExtrinsicsFilesRelativeToTheScenario) {
 
 TEST(ScenarioLoader, WalksAtTheGivenSpeedAndLaterKeysMustFollowTheWalk) {
   TempDir dir;
-  const std::string walk = replace(minimal(), "      - {t: 2, position: [1.0, 0]}\n",
+  const std::string walk = replaced(minimal(), "      - {t: 2, position: [1.0, 0]}\n",
                                    "      - {t: 2, walk: {path: [[1.5, 1.0], [0.5, 1.0]], speed_mps: 0.5}}\n");
   const Scenario s = loadScenario(dir.write("walk.yaml", walk));
   const Person& p = s.people.at(0);
@@ -254,15 +263,15 @@ TEST(ScenarioLoader, JointAnglesInDegreesAreRefusedSlightlyOutsideTheLimitsWarne
   TempDir dir;
   const std::string home = "q0: [4.71, 2.84, 0.0, 0.75, 4.62, 4.48, 4.88]";
   // Home in degrees: joint 2 (limits [0.82, 5.46] rad) at 163 "rad".
-  const std::string degrees = replace(minimal(), home, "q0: [270, 163, 0, 43, 265, 257, 280]");
+  const std::string degrees = replaced(minimal(), home, "q0: [270, 163, 0, 43, 265, 257, 280]");
   EXPECT_THAT(errorOf(dir, degrees), HasSubstr("s.yaml: robot.q0[1]: joint j2s7s300_joint_2 starts at 163 rad"));
   EXPECT_THAT(errorOf(dir, degrees), HasSubstr("degrees given as radians? 163° = 2.845 rad"));
   // Joint 2 just below its lower limit: a warning, the run can still start.
-  const Scenario s = loadScenario(dir.write("low.yaml", replace(minimal(), home, "q0: [4.71, 0.7, 0.0, 0.75, 4.62, 4.48, 4.88]")));
+  const Scenario s = loadScenario(dir.write("low.yaml", replaced(minimal(), home, "q0: [4.71, 0.7, 0.0, 0.75, 4.62, 4.48, 4.88]")));
   ASSERT_EQ(s.warnings.size(), 1u);
   EXPECT_THAT(s.warnings[0], HasSubstr("low.yaml: robot.q0[1]: joint j2s7s300_joint_2 starts at 0.7 rad, outside its limits [0.8203, 5.463] rad"));
   // A continuous joint (joint 1) far beyond a turn: a warning naming degrees.
-  const Scenario c = loadScenario(dir.write("cont.yaml", replace(minimal(), home, "q0: [270, 2.84, 0.0, 0.75, 4.62, 4.48, 4.88]")));
+  const Scenario c = loadScenario(dir.write("cont.yaml", replaced(minimal(), home, "q0: [270, 2.84, 0.0, 0.75, 4.62, 4.48, 4.88]")));
   ASSERT_EQ(c.warnings.size(), 1u);
   EXPECT_THAT(c.warnings[0], HasSubstr("robot.q0[0]: joint j2s7s300_joint_1 starts at 270 rad, beyond ±4π (degrees given"));
 }
@@ -272,26 +281,26 @@ TEST(ScenarioLoader, RollPitchYawBeyondATurnIsRefused) {
   const std::string obj = minimal() + "scene:\n  objects:\n    - {type: sphere, radius: 0.1, position: [1, 0, 0], rpy: [0, 90, 0]}\n";
   EXPECT_THAT(errorOf(dir, obj), HasSubstr("s.yaml: scene.objects[0].rpy: component 1 = 90"));
   EXPECT_THAT(errorOf(dir, obj), HasSubstr("beyond ±2π: angles are in radians (degrees given? 90"));
-  const std::string cam = replace(minimal(), "  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}",
+  const std::string cam = replaced(minimal(), "  - pose: {eye: [2, 0, 1], target: [0, 0, 0.5]}",
                                   "  - pose: {translation: [2, 0, 1], rpy: [-90, 0, 90]}");
   EXPECT_THAT(errorOf(dir, cam), HasSubstr("cameras[0].pose.rpy: component 0 = -90"));
   // 2π itself is a turn, not a mistake.
-  EXPECT_THAT(errorOf(dir, replace(obj, "rpy: [0, 90, 0]", "rpy: [0, 6.2831853, 0]")), HasSubstr("<no error>"));
+  EXPECT_NO_THROW(loadScenario(dir.write("s.yaml", replaced(obj, "rpy: [0, 90, 0]", "rpy: [0, 6.2831853, 0]"))));
 }
 
 TEST(ScenarioLoader, ObstacleSafetyDistanceBeyondThePerceptionRadius) {
   TempDir dir;
   // 35 (cm?) against rho_m 0.5: refused.
-  const std::string cm = replace(minimal(), "safety_distance_m: 0.35", "safety_distance_m: 35");
+  const std::string cm = replaced(minimal(), "safety_distance_m: 0.35", "safety_distance_m: 35");
   EXPECT_THAT(errorOf(dir, cm), HasSubstr("s.yaml: controller.hierarchy[1] (level 'obstacles').safety_distance_m: 35 m"));
   EXPECT_THAT(errorOf(dir, cm), HasSubstr("not below the perception radius perception.rho_m = 0.5 m"));
   // 0.48 + ε 0.05 > 0.5: activates late, a warning.
-  const Scenario s = loadScenario(dir.write("late.yaml", replace(minimal(), "safety_distance_m: 0.35", "safety_distance_m: 0.48")));
+  const Scenario s = loadScenario(dir.write("late.yaml", replaced(minimal(), "safety_distance_m: 0.35", "safety_distance_m: 0.48")));
   ASSERT_EQ(s.warnings.size(), 1u);  // once, not per control point
   EXPECT_THAT(s.warnings[0], HasSubstr("late.yaml: controller.hierarchy[1] (level 'obstacles').safety_distance_m: "));
   EXPECT_THAT(s.warnings[0], HasSubstr("activation distance safety_distance_m + epsilon_m = 0.53 m is beyond the perception radius"));
   // A larger rho_m makes it fine.
-  EXPECT_TRUE(loadScenario(dir.write("ok.yaml", replace(minimal(), "safety_distance_m: 0.35", "safety_distance_m: 0.48") +
+  EXPECT_TRUE(loadScenario(dir.write("ok.yaml", replaced(minimal(), "safety_distance_m: 0.35", "safety_distance_m: 0.48") +
                                                     "perception: {rho_m: 0.8}\n"))
                   .warnings.empty());
 }
@@ -300,19 +309,19 @@ TEST(ScenarioLoader, PeopleFasterThanWalkingAreWarnedFasterThanSprintingRefused)
   TempDir dir;
   const std::string key = "      - {t: 2, position: [1.0, 0]}\n";
   const Scenario fast = loadScenario(
-      dir.write("kmh.yaml", replace(minimal(), key, "      - {t: 2, walk: {path: [[1.5, 2.0]], speed_mps: 5}}\n")));
+      dir.write("kmh.yaml", replaced(minimal(), key, "      - {t: 2, walk: {path: [[1.5, 2.0]], speed_mps: 5}}\n")));
   ASSERT_EQ(fast.warnings.size(), 1u);
   EXPECT_THAT(fast.warnings[0], HasSubstr("kmh.yaml: people[0].timeline[1].walk.speed_mps: 5 m/s is faster than people walk"));
   EXPECT_THAT(fast.warnings[0], HasSubstr("km/h given as m/s?"));
-  EXPECT_THAT(errorOf(dir, replace(minimal(), key, "      - {t: 2, walk: {path: [[1.5, 2.0]], speed_mps: 40}}\n")),
+  EXPECT_THAT(errorOf(dir, replaced(minimal(), key, "      - {t: 2, walk: {path: [[1.5, 2.0]], speed_mps: 40}}\n")),
               HasSubstr("people[0].timeline[1].walk.speed_mps: 40 m/s is faster than any person runs"));
   // Keyframes 1 m apart 0.1 s apart (t in tenths of a second?): 10 m/s, a warning.
-  const Scenario jump = loadScenario(dir.write("t.yaml", replace(minimal(), key, "      - {t: 0.1, position: [0.5, 0]}\n")));
+  const Scenario jump = loadScenario(dir.write("t.yaml", replaced(minimal(), key, "      - {t: 0.1, position: [0.5, 0]}\n")));
   ASSERT_EQ(jump.warnings.size(), 1u);
   EXPECT_THAT(jump.warnings[0], HasSubstr("t.yaml: people[0].timeline[1].position: the person moves at 10 m/s"));
   EXPECT_THAT(jump.warnings[0], HasSubstr("from people[0].timeline[0], faster than people walk"));
   // A step keyframe is a deliberate jump.
-  EXPECT_TRUE(loadScenario(dir.write("step.yaml", replace(minimal(), key, "      - {t: 0.1, position: [0.5, 0], ease: step}\n")))
+  EXPECT_TRUE(loadScenario(dir.write("step.yaml", replaced(minimal(), key, "      - {t: 0.1, position: [0.5, 0], ease: step}\n")))
                   .warnings.empty());
 }
 
@@ -336,13 +345,15 @@ TEST(ScenarioLoader, PerceptionOutlierRejection) {
   EXPECT_DOUBLE_EQ(so.perception.distance.min_valid_depth_m, 0.5);
   EXPECT_DOUBLE_EQ(so.perception.distance.max_valid_depth_m, 4.5);
   // Errors name the file, the key and the reason.
-  EXPECT_THAT(errorOf(dir, minimal() + "perception: {outliers: {min_neighbours: 9}}\n"),
-              HasSubstr("s.yaml: perception.outliers.min_neighbours: must be between 1 and 8"));
-  EXPECT_THAT(errorOf(dir, minimal() + "perception: {outliers: {window_radius_px: 0}}\n"),
-              HasSubstr("s.yaml: perception.outliers.window_radius_px: must be 1, 2 or 3"));
-  EXPECT_THAT(errorOf(dir, minimal() + "perception: {outliers: {depth_tolerance_m: -1}}\n"),
-              HasSubstr("s.yaml: perception.outliers.depth_tolerance_m: must be >= 0"));
-  EXPECT_THAT(errorOf(dir, minimal() + "perception: {outliers: {min_neighbors: 2}}\n"), HasSubstr("min_neighbors"));
+  expectSectionErrors(dir, {
+      {"perception: {outliers: {min_neighbours: 9}}\n",
+       "s.yaml: perception.outliers.min_neighbours: must be between 1 and 8"},
+      {"perception: {outliers: {window_radius_px: 0}}\n",
+       "s.yaml: perception.outliers.window_radius_px: must be 1, 2 or 3"},
+      {"perception: {outliers: {depth_tolerance_m: -1}}\n",
+       "s.yaml: perception.outliers.depth_tolerance_m: must be >= 0"},
+      {"perception: {outliers: {min_neighbors: 2}}\n", "min_neighbors"},
+  });
 }
 
 TEST(ScenarioLoader, PerceptionOcclusionMap) {
@@ -363,12 +374,12 @@ TEST(ScenarioLoader, PerceptionOcclusionMap) {
   EXPECT_DOUBLE_EQ(o.foreground_tolerance_per_m, 0.03);
   EXPECT_EQ(o.box_max_B, Eigen::Vector3d(1, 1, 1.2));
   // Errors name the file, the key and the reason.
-  EXPECT_THAT(errorOf(dir, minimal() + "perception: {occlusion: {voxel_m: 0}}\n"),
-              HasSubstr("s.yaml: perception.occlusion.voxel_m: must be within [0.005, 1] m"));
-  EXPECT_THAT(errorOf(dir, minimal() + "perception: {occlusion: {person_reach_m: -0.1}}\n"),
-              HasSubstr("s.yaml: perception.occlusion.person_reach_m: must be finite and >= 0"));
-  EXPECT_THAT(errorOf(dir, minimal() + "perception: {occlusion: {box: {min: [0, 0, 0], max: [1, -1, 1]}}}\n"),
-              HasSubstr("s.yaml: perception.occlusion.box: max must exceed min"));
-  EXPECT_THAT(errorOf(dir, minimal() + "perception: {occlusion: {reach_m: 1}}\n"),
-              HasSubstr("perception.occlusion.reach_m: unknown key"));
+  expectSectionErrors(dir, {
+      {"perception: {occlusion: {voxel_m: 0}}\n", "s.yaml: perception.occlusion.voxel_m: must be within [0.005, 1] m"},
+      {"perception: {occlusion: {person_reach_m: -0.1}}\n",
+       "s.yaml: perception.occlusion.person_reach_m: must be finite and >= 0"},
+      {"perception: {occlusion: {box: {min: [0, 0, 0], max: [1, -1, 1]}}}\n",
+       "s.yaml: perception.occlusion.box: max must exceed min"},
+      {"perception: {occlusion: {reach_m: 1}}\n", "perception.occlusion.reach_m: unknown key"},
+  });
 }

@@ -18,15 +18,14 @@
 #include "setik/sim/scenario_loader.hpp"
 #include "setik/studies/sweep.hpp"
 #include "setik/studies/sweep_merge.hpp"
+#include "support/sweep_runs.hpp"
 
 namespace setik::sim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-Scenario caseStudy(int n) {
-  return loadScenario(std::string(SETIK_SOURCE_DIR) + "/scenarios/case_study_" + std::to_string(n) + ".yaml");
-}
+using test_support::caseStudy;
 
 SweepOptions cellOptions(std::uint64_t seed) {
   SweepOptions o;
@@ -270,10 +269,7 @@ TEST(CellSweep, ThreadsAndShardsGiveTheSameRecords) {
   SweepOptions o = cellOptions(4);
   o.runs = 4;
   o.duration_s = 1.0;
-  o.threads = 1;
-  const SweepResult one = runSweep(base, o);
-  o.threads = 2;
-  const SweepResult two = runSweep(base, o);
+  const auto [one, two] = test_support::sweepOnOneAndTwoThreads(base, o);
   EXPECT_EQ(recordsOf(one), recordsOf(two));
   for (const auto& r : one.per_run) EXPECT_TRUE(r.error.empty()) << r.error;
   std::vector<SweepResult> parts;

@@ -14,13 +14,12 @@
 #include "setik/sim/scenario_loader.hpp"
 #include "setik/studies/sweep.hpp"
 #include "setik/studies/sweep_merge.hpp"
+#include "support/sweep_runs.hpp"
 
 namespace setik::sim {
 namespace {
 
-Scenario caseStudy(int n) {
-  return loadScenario(std::string(SETIK_SOURCE_DIR) + "/scenarios/case_study_" + std::to_string(n) + ".yaml");
-}
+using test_support::caseStudy;
 
 // Run by the ThreadSanitizer pass of CI: a small sweep on 1 and on 2 threads.
 TEST(SweepThreads, ResultsDoNotDependOnTheThreadCount) {
@@ -29,10 +28,7 @@ TEST(SweepThreads, ResultsDoNotDependOnTheThreadCount) {
   o.runs = 4;
   o.seed = 7;
   o.duration_s = 2.0;
-  o.threads = 1;
-  const SweepResult one = runSweep(base, o);
-  o.threads = 2;
-  const SweepResult two = runSweep(base, o);
+  const auto [one, two] = test_support::sweepOnOneAndTwoThreads(base, o);
   ASSERT_EQ(one.per_run.size(), two.per_run.size());
   for (std::size_t i = 0; i < one.per_run.size(); ++i) {
     const SweepRun &a = one.per_run[i], &b = two.per_run[i];

@@ -16,8 +16,7 @@ namespace setik::test_support {
 
 struct KinectPersonScene {
   RobotModelPtr model;
-  CameraModel camera{512, 424, 366.38346288148574, 367.14380707081017, 255.64531890330468, 203.98020160452000,
-                     {0.10952761399998089, -0.31461678804886056, 0.0, 0.0, 0.1}};
+  CameraModel camera = kinectV2Ir();
   Eigen::Isometry3d X_BC, X_BC2;  // the two cameras' poses in the base frame
   Eigen::VectorXd q{7};
   DepthImage depth, depth2;       // their frames [m]

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -89,6 +90,12 @@ inline GrayImage synthesize(const CameraModel& cam, const std::vector<TexturedQu
     for (int u = 0; u < img.cols; ++u)
       out.at(u, v) = static_cast<std::uint8_t>(std::clamp(img.at<float>(v, u) + n(rng), 0.0, 255.0));
   return out;
+}
+
+// Writes `image` as an 8-bit PNG (for the tests that hand an image to the setik program).
+inline void writePng(const GrayImage& image, const std::filesystem::path& path) {
+  const cv::Mat m(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.data.data()));
+  cv::imwrite(path.string(), m);
 }
 
 }  // namespace setik::test_support

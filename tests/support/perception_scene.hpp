@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "setik/kinematics.hpp"
@@ -19,10 +20,35 @@ namespace setik::test_support {
 // Optical-frame camera pose X_BC at `eye` looking at `target` (the simulator's helper).
 using sim::lookAt;
 
+// A Kinect v2's depth (IR) camera, 512×424, with the intrinsics and radial distortion of a
+// real unit's calibration.
+inline CameraModel kinectV2Ir() {
+  return CameraModel(512, 424, 366.38346288148574, 367.14380707081017, 255.64531890330468, 203.98020160452000,
+                     {0.10952761399998089, -0.31461678804886056, 0.0, 0.0, 0.1});
+}
+
 inline Eigen::Isometry3d translation(const Eigen::Vector3d& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = p;
   return X;
+}
+
+// q moved at random by up to ±0.6 rad per joint, kept 0.05 rad inside the model's limits.
+inline Eigen::VectorXd randomPoseNear(const RobotModel& model, Eigen::VectorXd q, std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (int j = 0; j < q.size(); ++j)
+    q[j] = std::clamp(q[j] + 0.6 * U(rng), model.lowerLimits()[j] + 0.05, model.upperLimits()[j] - 0.05);
+  return q;
+}
+
+// X_BC as a real calibration gets it: moved by 4 mm and turned by 0.2° about random directions.
+inline Eigen::Isometry3d miscalibrated(const Eigen::Isometry3d& X_BC, std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(-1, 1);
+  Eigen::Isometry3d X_BC_est = X_BC;
+  X_BC_est.translation() += 0.004 * Eigen::Vector3d(U(rng), U(rng), U(rng)).normalized();
+  X_BC_est.linear() =
+      X_BC.linear() * Eigen::AngleAxisd(0.2 * M_PI / 180, Eigen::Vector3d(U(rng), U(rng), U(rng)).normalized());
+  return X_BC_est;
 }
 
 // Draws the robot's visual (or collision) shapes with id = kRobotId + link index.

@@ -41,8 +41,7 @@ distortion_coefficients:
 nlohmann::json writeFixture(const fs::path& dir) {
   fs::create_directories(dir);
   std::ofstream(dir / "camera_info.yaml") << kCameraInfo;
-  const CameraModel cam(512, 424, 366.38346288148574, 367.14380707081017, 255.64531890330468, 203.98020160452000,
-                        {0.10952761399998089, -0.31461678804886056, 0.0, 0.0, 0.1});
+  const CameraModel cam = kinectV2Ir();
   auto model = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(SETIK_SOURCE_DIR "/robots/j2s7s300.urdf"));
   Kinematics kin(model);
   Eigen::VectorXd q(7);
