@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "parse.hpp"
 #include "robot_options.hpp"
+#include "self_filter_options.hpp"
 #include "setik/error.hpp"
 #include "setik/perception/calibration_check.hpp"
 #include "setik/perception/camera_calibration.hpp"
@@ -33,7 +34,7 @@ struct CalibrateOptions {
   // Depth check.
   std::string check_depth, q;
   RobotOptions robot;
-  double padding = 0.03, scale = 1.0, tolerance = 0.05;
+  SelfFilterOptions filter = {.padding_m = 0.03};
 };
 
 Eigen::Isometry3d poseArg(const std::string& text, const std::string& what) {
@@ -91,18 +92,14 @@ void runCalibrate(const CalibrateOptions& o) {
   if (!o.check_depth.empty() && c.accepted()) {
     if (o.robot.urdf.empty() || o.q.empty()) throw Error("", "--check-depth", "needs --urdf and --q too");
     const RobotModelPtr model = loadRobot(o.robot);
-    const Eigen::VectorXd q = parseVector(o.q, "--q");
-    if (q.size() != model->dof())
-      throw Error("", "--q", "got " + std::to_string(q.size()) + " values, the robot has " + std::to_string(model->dof()));
-    SelfFilterOptions filter;
-    filter.padding_m = o.padding, filter.scale = o.scale, filter.tolerance_m = o.tolerance;
+    const Eigen::VectorXd q = parseJointPositions(o.q, *model);
     try {
-      filter.validate();
+      o.filter.validate();
     } catch (const Error& err) {
       throw Error("", "options", err.what());
     }
     const CalibrationCheck check =
-        checkCalibrationWithDepth(model, camera, c.X_BC, q, loadDepthPng(o.check_depth, &camera), filter);
+        checkCalibrationWithDepth(model, camera, c.X_BC, q, loadDepthPng(o.check_depth, &camera), o.filter);
     char buf[256];
     std::snprintf(buf, sizeof buf,
                   "# depth check (%s): %d arm pixels, %d left outside the filter, offsets p50 %.1f mm p90 %.1f mm, "
@@ -159,9 +156,7 @@ void addCalibrate(CLI::App& app) {
                   "depth frame (16-bit PNG, mm) of the arm at --q: check that the self-filter removes it");
   cmd->add_option("--q", o->q, "joint positions of the depth frame v1,...,vn [rad]");
   addRobotOptions(*cmd, o->robot, /*required=*/false);
-  cmd->add_option("--padding", o->padding, "self-filter padding for the depth check [m]")->capture_default_str();
-  cmd->add_option("--scale", o->scale, "self-filter scale for the depth check")->capture_default_str();
-  cmd->add_option("--tolerance", o->tolerance, "self-filter tolerance for the depth check [m]")->capture_default_str();
+  addSelfFilterOptions(*cmd, o->filter);  // of the depth check
   cmd->add_option("--parent-frame", o->parent_frame, "parent frame name written to the YAML")->capture_default_str();
   cmd->add_option("--child-frame", o->child_frame, "child frame name written to the YAML")->capture_default_str();
   cmd->add_option("--out", o->out, "write X_BC YAML here when accepted (it is printed in any case)");

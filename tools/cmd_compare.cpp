@@ -8,9 +8,10 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "figures.hpp"
+#include "run_outputs.hpp"
 #include "setik/error.hpp"
 #include "setik/studies/compare.hpp"
-#include "setik/report/plot_script.hpp"
 #include "setik/sim/scenario_loader.hpp"
 
 namespace setik::cli {
@@ -50,9 +51,7 @@ void runCompareCommand(const CompareArgs& args) {
     opt.sweep.duration_s = args.sweep_duration_s;
     opt.sweep.validate();
   }
-  std::error_code ec;
-  fs::create_directories(args.out, ec);
-  if (ec || !fs::is_directory(args.out)) throw Error(args.out, "--out", "cannot create the directory: " + ec.message());
+  makeOutputDirectory(args.out);
   const sim::CompareResult res = sim::runCompare(scenarios, opt, [&](const std::string& name, ControllerKind k) {
     if (!args.quiet) std::fprintf(stderr, "setik compare: %s with %s\n", name.c_str(), toString(k));
   });
@@ -62,15 +61,7 @@ void runCompareCommand(const CompareArgs& args) {
   for (std::size_t i = 0; i < res.scenarios.size(); ++i)
     writeFile(out / (res.scenarios[i].name + ".csv"), res.seriesCsv(i));
   std::fputs(res.toMarkdown().c_str(), stdout);
-  if (!args.no_plots) {
-    const fs::path script = fs::path(sim::findPlotScript()).parent_path() / "plot_compare.py";
-    const std::string err = sim::runPlotScript(script.string(), out.string());
-    if (!err.empty()) {
-      std::cerr << "setik: error: " << err << "\n";
-      exitCode() = kExitFailure;
-      return;
-    }
-  }
+  if (!args.no_plots && !writeFigures(plotScriptBeside("plot_compare.py"), out.string())) return;
   std::printf("\noutputs in %s\n", out.string().c_str());
 }
 

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "parse.hpp"
 #include "robot_options.hpp"
+#include "self_filter_options.hpp"
 #include "setik/error.hpp"
 #include "setik/perception/camera_info.hpp"
 #include "setik/perception/depth_image.hpp"
@@ -23,7 +23,8 @@ namespace {
 struct DistancesOptions {
   std::string depth, camera_info, extrinsics, q, mask, overlay, calib_depth;
   RobotOptions robot;
-  double rho = 0.5, tolerance = 0.05, padding = 0.0, scale = 1.0, min_depth = 0.0, max_depth = 0.0;
+  double rho = 0.5, min_depth = 0.0, max_depth = 0.0;
+  SelfFilterOptions filter;
 };
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -36,17 +37,12 @@ void runDistances(const DistancesOptions& o) {
   const DepthImage depth = loadDepthPng(o.depth, &camera, load);
   const Extrinsics X = loadExtrinsics(o.extrinsics);
   const RobotModelPtr model = loadRobot(o.robot);
-  const Eigen::VectorXd q = parseVector(o.q, "--q");
-  if (q.size() != model->dof())
-    throw Error("", "--q", "got " + std::to_string(q.size()) + " values, the robot '" + model->name() + "' has " +
-                               std::to_string(model->dof()) + " joints");
+  const Eigen::VectorXd q = parseJointPositions(o.q, *model);
   ObstaclePerceptionOptions opt;
   opt.distance.rho_m = o.rho;
   opt.distance.min_valid_depth_m = o.min_depth;
   if (o.max_depth > 0) opt.distance.max_valid_depth_m = o.max_depth;
-  opt.filter.tolerance_m = o.tolerance;
-  opt.filter.padding_m = o.padding;
-  opt.filter.scale = o.scale;
+  opt.filter = o.filter;
   try {
     opt.distance.validate();
     opt.filter.validate();
@@ -97,9 +93,7 @@ void addDistances(CLI::App& app) {
   addRobotOptions(*cmd, o->robot);
   cmd->add_option("--q", o->q, "joint positions v1,...,vn [rad]")->required();
   cmd->add_option("--rho", o->rho, "half side of the region of surveillance [m]")->capture_default_str();
-  cmd->add_option("--tolerance", o->tolerance, "self-filter tolerance t [m]")->capture_default_str();
-  cmd->add_option("--padding", o->padding, "self-filter padding of the collision geometry [m]")->capture_default_str();
-  cmd->add_option("--scale", o->scale, "self-filter scale of the collision geometry")->capture_default_str();
+  addSelfFilterOptions(*cmd, o->filter);
   cmd->add_option("--min-depth", o->min_depth, "depths <= this are invalid [m]")->capture_default_str();
   cmd->add_option("--max-depth", o->max_depth, "depths above this are invalid [m] (0: no limit)")->capture_default_str();
   cmd->add_option("--calib-depth", o->calib_depth, "iai_kinect2 calib_depth.yaml (depthShift applied)");

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "figures.hpp"
 #include "run_outputs.hpp"
 #include "setik/error.hpp"
-#include "setik/report/plot_script.hpp"
 #include "setik/sim/scenario_loader.hpp"
 #include "setik/studies/sweep.hpp"
 #include "setik/studies/sweep_merge.hpp"
@@ -51,12 +51,6 @@ void parseShard(const std::string& text, sim::SweepOptions& o) {
     throw Error("sweep", "--shard", "expected I/N (shard I of N, 0 <= I < N), got '" + text + "'");
   o.shard_index = i;
   o.shard_count = n;
-}
-
-void makeOutDir(const std::string& out) {
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec || !fs::is_directory(out)) throw Error(out, "--out", "cannot create the directory: " + ec.message());
 }
 
 // Writes DIR/sweep.json, prints the summary, draws the figure; sets the exit code.
@@ -100,15 +94,7 @@ void writeOutputs(const sim::SweepResult& res, const std::string& out_dir, const
   for (const auto& r : res.per_run)
     if (!r.error.empty()) std::fprintf(stderr, "setik: run %d failed: %s\n", r.index, r.error.c_str());
 
-  if (!no_plots) {
-    const fs::path script = fs::path(sim::findPlotScript()).parent_path() / "plot_sweep.py";
-    const std::string err = sim::runPlotScript(script.string(), out.string());
-    if (!err.empty()) {
-      std::cerr << "setik: error: " << err << "\n";
-      exitCode() = kExitFailure;
-      return;
-    }
-  }
+  if (!no_plots && !writeFigures(plotScriptBeside("plot_sweep.py"), out.string())) return;
   std::printf("  outputs in %s\n", out.string().c_str());
   if (res.violations > 0 || res.non_finite > 0) exitCode() = kExitFailure;
 }
@@ -127,7 +113,7 @@ void runSweepCommand(SweepArgs args) {
   const sim::Scenario base = sim::loadScenario(args.scenario);
   printScenarioWarnings(base);
   args.options.validate();
-  makeOutDir(args.out);
+  makeOutputDirectory(args.out);
   const bool tty = isatty(STDERR_FILENO) != 0;
   int last = -1;
   const sim::SweepResult res = sim::runSweep(base, args.options, [&](int done, int total) {
@@ -165,7 +151,7 @@ void runMergeCommand(const MergeArgs& args) {
     sources.push_back(file.string());
   }
   const sim::SweepResult res = sim::mergeSweeps(parts, sources);
-  makeOutDir(args.out);
+  makeOutputDirectory(args.out);
   writeOutputs(res, args.out, "merged from " + std::to_string(parts.size()) + " results", args.no_plots);
 }
 }  // namespace

@@ -2,6 +2,9 @@
 
 #include <memory>
 
+#include "parse.hpp"
+#include "setik/error.hpp"
+
 namespace setik::cli {
 
 void addRobotOptions(CLI::App& cmd, RobotOptions& o, bool required) {
@@ -17,6 +20,14 @@ RobotModelPtr loadRobot(const RobotOptions& o) {
   UrdfLoadOptions load;
   load.package_path = o.package_path;
   return std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(o.urdf, o.base, o.tip, load));
+}
+
+Eigen::VectorXd parseJointPositions(const std::string& text, const RobotModel& model) {
+  const Eigen::VectorXd q = parseVector(text, "--q");
+  if (q.size() != model.dof())
+    throw Error("", "--q", "got " + std::to_string(q.size()) + " values, the robot '" + model.name() + "' has " +
+                               std::to_string(model.dof()) + " joints");
+  return q;
 }
 
 }  // namespace setik::cli

@@ -7,9 +7,10 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "figures.hpp"
 #include "setik/error.hpp"
-#include "setik/sim/overlay.hpp"
 #include "setik/report/plot_script.hpp"
+#include "setik/sim/overlay.hpp"
 
 namespace setik::cli {
 
@@ -35,12 +36,7 @@ void writeRunOutputs(const std::string& dir, const sim::RunLog& log, const sim::
     if (!f) throw Error((out / "summary.json").string(), "", "cannot be written");
   }
   if (closest.valid) sim::writeOverlayPng((out / "closest_approach.png").string(), closest);
-  if (no_plots) return;
-  const std::string err = sim::runPlotScript(sim::findPlotScript(), out.string());
-  if (!err.empty()) {
-    std::cerr << "setik: error: " << err << "\n";
-    exitCode() = kExitFailure;
-  }
+  if (!no_plots) writeFigures(sim::findPlotScript(), out.string());
 }
 
 namespace {
