@@ -10,16 +10,12 @@ usage: /usr/bin/python3 plot_compare.py DIR
 Exit code 3 when matplotlib is missing (setik reports how to install it).
 """
 import csv
-import json
 import os
 import sys
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit(3)
+import plot_common
+
+plt = plot_common.pyplot()
 
 COLOURS = {"setik": "tab:blue", "setik_paper": "tab:cyan", "servo_slowdown": "tab:orange",
            "no_avoidance": "tab:red"}
@@ -33,12 +29,8 @@ def series(path):
 
 
 def main():
-    if len(sys.argv) != 2:
-        print("usage: plot_compare.py DIR", file=sys.stderr)
-        return 2
-    out_dir = sys.argv[1]
-    with open(os.path.join(out_dir, "compare.json")) as f:
-        result = json.load(f)
+    out_dir = plot_common.output_dir("plot_compare.py")
+    result = plot_common.load_json(out_dir, "compare.json")
     scenarios = result["scenarios"]
     fig, axes = plt.subplots(len(scenarios), 3, figsize=(16, 4.2 * len(scenarios)), squeeze=False,
                              gridspec_kw={"width_ratios": [3, 3, 2]})

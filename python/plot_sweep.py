@@ -4,26 +4,18 @@
 usage: /usr/bin/python3 plot_sweep.py DIR
 Exit code 3 when matplotlib is missing (setik reports how to install it).
 """
-import json
 import math
 import os
 import sys
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit(3)
+import plot_common
+
+plt = plot_common.pyplot()
 
 
 def main():
-    if len(sys.argv) != 2:
-        print("usage: plot_sweep.py DIR", file=sys.stderr)
-        return 2
-    out_dir = sys.argv[1]
-    with open(os.path.join(out_dir, "sweep.json")) as f:
-        sweep = json.load(f)
+    out_dir = plot_common.output_dir("plot_sweep.py")
+    sweep = plot_common.load_json(out_dir, "sweep.json")
     runs = sweep["per_run"]
 
     def val(r, k):

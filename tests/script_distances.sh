@@ -3,10 +3,8 @@
 # JSON checked with jq, bad inputs exit 2 with exactly one line on stderr.
 # Args: source_dir binary_dir setik_cli
 set -euo pipefail
-src=$1 bin=$2 cli=${3:-}
-if [[ -z "$cli" ]]; then echo "setik program not built: skipping"; exit 0; fi
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/support/cli_script.sh"
+bin=$2
 SETIK_DISTANCES_FIXTURE_DIR="$work" "$bin/tests/test_distances_cli" --gtest_filter=DistancesCli.WriteFixture >/dev/null
 urdf="$src/robots/j2s7s300.urdf"
 q=$(jq -r .q "$work/expected.json")

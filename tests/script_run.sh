@@ -4,23 +4,7 @@
 # (The case studies themselves are checked by test_case_studies.)
 # Args: source_dir binary_dir setik_cli
 set -euo pipefail
-src=$1 cli=${3:-}
-if [[ -z "$cli" ]]; then echo "setik program not built: skipping"; exit 0; fi
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-
-expect_error() {  # expect_error NAME PATTERN -- args...
-  local name=$1 pattern=$2; shift 3
-  set +e
-  "$cli" "$@" > "$work/out" 2> "$work/err"
-  local rc=$?
-  set -e
-  [[ $rc -eq 2 ]] || { cat "$work/err"; fail "$name: exit code $rc, expected 2"; }
-  [[ $(wc -l < "$work/err") -eq 1 ]] || { cat "$work/err"; fail "$name: expected one line on stderr"; }
-  grep -q "^setik: error: " "$work/err" || fail "$name: no 'setik: error:' prefix"
-  grep -q -- "$pattern" "$work/err" || { cat "$work/err"; fail "$name: message lacks '$pattern'"; }
-}
+source "$(dirname "${BASH_SOURCE[0]}")/support/cli_script.sh"
 
 expect_error missing "nope.yaml: file not found" -- run "$work/nope.yaml" --out "$work/o"
 printf '\x89PNG\r\n\x1a\n\0\0\0' > "$work/image.yaml"

@@ -7,11 +7,7 @@
 # malformed) must each exit 2 with one "setik: error:" line saying what is wrong.
 # Args: source_dir binary_dir setik_cli
 set -euo pipefail
-src=$1 cli=${3:-}
-if [[ -z "$cli" ]]; then echo "setik program not built: skipping"; exit 0; fi
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/support/cli_script.sh"
 scenario=$src/tests/data/sweep_short.yaml
 common=(--runs 6 --seed 5 --quiet)
 
@@ -19,15 +15,6 @@ sweep() {  # sweep ARGS...: setik sweep, exit 0 or 1 (1: a run violated — a re
   local rc=0
   "$cli" sweep "$@" > "$work/last.out" 2>&1 || rc=$?
   [[ $rc -le 1 ]] || { cat "$work/last.out"; fail "setik sweep $*: exit $rc"; }
-}
-expect_error() {  # expect_error NAME PATTERN -- args...
-  local name=$1 pattern=$2; shift 3
-  local rc=0
-  "$cli" "$@" > "$work/out" 2> "$work/err" || rc=$?
-  [[ $rc -eq 2 ]] || { cat "$work/out" "$work/err"; fail "$name: exit code $rc, expected 2"; }
-  [[ $(wc -l < "$work/err") -eq 1 ]] || { cat "$work/err"; fail "$name: expected one line on stderr"; }
-  grep -q "^setik: error: " "$work/err" || fail "$name: no 'setik: error:' prefix"
-  grep -q -- "$pattern" "$work/err" || { cat "$work/err"; fail "$name: message lacks '$pattern'"; }
 }
 
 sweep "$scenario" "${common[@]}" --threads 2 --out "$work/one"

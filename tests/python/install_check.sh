@@ -11,7 +11,8 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 prefix="$tmp/prefix"
 cmake --install "$bin" --prefix "$prefix" >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; exit 1; }
-for f in "$pydir/setik/__init__.py" share/setik/python/plot_run.py share/setik/python/plot_sweep.py; do
+for f in "$pydir/setik/__init__.py" share/setik/python/plot_run.py share/setik/python/plot_sweep.py \
+  share/setik/python/plot_compare.py share/setik/python/plot_common.py; do
   [ -f "$prefix/$f" ] || { echo "FAIL: not installed: $f"; find "$prefix" | head -50; exit 1; }
 done
 ext=$(find "$prefix/$pydir/setik" -name '_setik*.so')
