@@ -1,30 +1,19 @@
 // Fuzz target: the camera_info loaders (ROS camera_info YAML, iai_kinect2 OpenCV YAML) must turn
 // any file into a CameraModel or a setik::Error. The loaders take paths: each input is written
 // to a per-process temporary file first.
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 
+#include "input_file.hpp"
 #include "setik/error.hpp"
 #include "setik/perception/camera_info.hpp"
 
-namespace {
-std::string tempPath(const char* ext) {
-  return "/tmp/setik_fuzz_camera_info_" + std::to_string(::getpid()) + ext;
-}
-bool writeFile(const std::string& path, const std::uint8_t* data, std::size_t size) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) return false;
-  const bool ok = std::fwrite(data, 1, size, f) == size;
-  return std::fclose(f) == 0 && ok;
-}
-}  // namespace
+using setik::fuzz::tempPath;
+using setik::fuzz::writeFile;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = tempPath(".yaml");
+  static const std::string path = tempPath("camera_info", ".yaml");
   if (!writeFile(path, data, size)) return 0;
   try {
     const setik::CameraModel cam = setik::loadCameraModel(path);
