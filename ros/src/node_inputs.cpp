@@ -87,17 +87,16 @@ bool Node::toBase(const std::string& frame, Eigen::Isometry3d& X) {
 }
 
 bool Node::onStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-  std::lock_guard<std::mutex> lock(goal_mutex_);
-  pending_stop_ = true;
-  res.success = true;
-  res.message = "stopped: zero commands until ~start";
-  return true;
+  return setPendingStop(true, "stopped: zero commands until ~start", res);
 }
 bool Node::onStart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  return setPendingStop(false, "released", res);
+}
+bool Node::setPendingStop(bool stop, const char* message, std_srvs::Trigger::Response& res) {
   std::lock_guard<std::mutex> lock(goal_mutex_);
-  pending_stop_ = false;
+  pending_stop_ = stop;
   res.success = true;
-  res.message = "released";
+  res.message = message;
   return true;
 }
 

@@ -108,6 +108,9 @@ class Node {
   // ~stop: zero commands until ~start; ~start: released.
   bool onStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool onStart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
+  // What both do: pending_stop_ under goal_mutex_ (the control worker hands it to the loop with
+  // the other pending inputs), and the service's answer.
+  bool setPendingStop(bool stop, const char* message, std_srvs::Trigger::Response& res);
   // Callbacks: a joint state into the history, a depth frame or camera info into its camera's slot.
   void onJointState(const sensor_msgs::JointState& m);
   void onImage(std::size_t c, const sensor_msgs::Image& m);

@@ -29,6 +29,7 @@
 #include <deque>
 #include <filesystem>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "command_io.hpp"
@@ -148,16 +149,17 @@ class SimNode {
   double simTime() const { return (ros::Time::now() - start_).toSec(); }
 
   bool onEnableCamera(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
-    camera_on_ = req.data;
-    res.success = true;
-    res.message = req.data ? "camera publishing" : "camera silent";
-    ROS_INFO("setik_ros_sim: %s at t = %.3f", res.message.c_str(), simTime());
-    return true;
+    return enable(camera_on_, "camera", req, res);
   }
   bool onEnableJointStates(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
-    js_on_ = req.data;
+    return enable(js_on_, "joint states", req, res);
+  }
+  // A SetBool service turning one output on or off (a test's fault: a silent camera or arm).
+  bool enable(std::atomic<bool>& on, const char* what, std_srvs::SetBool::Request& req,
+              std_srvs::SetBool::Response& res) {
+    on = req.data;
     res.success = true;
-    res.message = req.data ? "joint states publishing" : "joint states silent";
+    res.message = std::string(what) + (req.data ? " publishing" : " silent");
     ROS_INFO("setik_ros_sim: %s at t = %.3f", res.message.c_str(), simTime());
     return true;
   }

@@ -231,23 +231,20 @@ TEST(Replay, BadBagsAreClearErrors) {
   };
   EXPECT_NE(message(not_bag).find("cannot be read as a ROS bag"), std::string::npos) << message(not_bag);
   EXPECT_NE(message((dir / "missing.bag").string()).find("missing.bag"), std::string::npos);
-  // A bag without the node's session.
-  const std::string no_session = (dir / "no_session.bag").string();
-  {
-    rosbag::Bag bag(no_session, rosbag::bagmode::Write);
+  // A bag of one string message on `topic`.
+  auto stringBag = [&](const std::string& name, const std::string& topic, const std::string& text) {
+    const std::string path = (dir / name).string();
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
     std_msgs::String s;
-    s.data = "x";
-    bag.write("/chatter", ros::Time(1.0), s);
-  }
+    s.data = text;
+    bag.write(topic, ros::Time(1.0), s);
+    return path;
+  };
+  // A bag without the node's session.
+  const std::string no_session = stringBag("no_session.bag", "/chatter", "x");
   EXPECT_NE(message(no_session).find("no setik_ros session"), std::string::npos) << message(no_session);
   // A session that is not one.
-  const std::string bad_session = (dir / "bad_session.bag").string();
-  {
-    rosbag::Bag bag(bad_session, rosbag::bagmode::Write);
-    std_msgs::String s;
-    s.data = "setik_session: 99\n";
-    bag.write("/setik_ros/session", ros::Time(1.0), s);
-  }
+  const std::string bad_session = stringBag("bad_session.bag", "/setik_ros/session", "setik_session: 99\n");
   EXPECT_NE(message(bad_session).find("version"), std::string::npos) << message(bad_session);
   fs::remove_all(dir);
 }
