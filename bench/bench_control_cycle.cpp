@@ -88,17 +88,15 @@ State findState(setik::Controller& ctl, int zone) {
   throw std::runtime_error("no state with " + std::to_string(zone) + " zone tasks found");
 }
 
-void BM_ControlCycle(benchmark::State& st, setik::ActivationMode mode) {
-  const int zone = static_cast<int>(st.range(0));
-  setik::PaperHierarchyOptions opt;
-  opt.solver.activation = mode;
-  setik::Controller ctl(model(), setik::paperCaseStudy2(*model(), opt));
-  State s = findState(ctl, zone);
-  setik::ControlOutput out = ctl.makeOutput();
-  ctl.reset();
-  ctl.update(s.input, out);  // warm start as in a running loop
+// Times ctl.update(in, out): warm-started as in a running loop (one cycle before the timing),
+// or cold, the previous active set forgotten before every cycle (ctl.reset()). Reports the last
+// cycle's zone tasks, inserted tasks and hierarchy solves.
+void timeCycles(benchmark::State& st, setik::Controller& ctl, const setik::ControlInput& in, setik::ControlOutput& out,
+                bool cold = false) {
+  if (!cold) ctl.update(in, out);
   for (auto _ : st) {
-    ctl.update(s.input, out);
+    if (cold) ctl.reset();
+    ctl.update(in, out);
     benchmark::DoNotOptimize(out.qdot.data());
     benchmark::ClobberMemory();
   }
@@ -107,21 +105,24 @@ void BM_ControlCycle(benchmark::State& st, setik::ActivationMode mode) {
   st.counters["solves"] = out.hierarchy_solves;
 }
 
+void BM_ControlCycle(benchmark::State& st, setik::ActivationMode mode) {
+  const int zone = static_cast<int>(st.range(0));
+  setik::PaperHierarchyOptions opt;
+  opt.solver.activation = mode;
+  setik::Controller ctl(model(), setik::paperCaseStudy2(*model(), opt));
+  State s = findState(ctl, zone);
+  setik::ControlOutput out = ctl.makeOutput();
+  ctl.reset();
+  timeCycles(st, ctl, s.input, out);
+}
+
 // Bounded mode without the warm start (the previous set forgotten every cycle): worst case.
 void BM_ControlCycleColdBounded(benchmark::State& st) {
   const int zone = static_cast<int>(st.range(0));
   setik::Controller ctl(model(), setik::paperCaseStudy2(*model()));
   State s = findState(ctl, zone);
   setik::ControlOutput out = ctl.makeOutput();
-  for (auto _ : st) {
-    ctl.reset();
-    ctl.update(s.input, out);
-    benchmark::DoNotOptimize(out.qdot.data());
-    benchmark::ClobberMemory();
-  }
-  st.counters["zone"] = out.zone_tasks;
-  st.counters["inserted"] = out.inserted_tasks;
-  st.counters["solves"] = out.hierarchy_solves;
+  timeCycles(st, ctl, s.input, out, true);
 }
 
 // The state bench/bench_python_update.py times from Python (the difference is the binding's
@@ -140,15 +141,7 @@ void BM_ControlCycleObstaclesBelow(benchmark::State& st) {
                        true, 0.0};
   in.goals[static_cast<std::size_t>(ctl.taskIndex("ee_position"))].desired =
       kin.X_B_tip().translation() - Eigen::Vector3d(0, 0, 0.5);
-  ctl.update(in, out);
-  for (auto _ : st) {
-    ctl.update(in, out);
-    benchmark::DoNotOptimize(out.qdot.data());
-    benchmark::ClobberMemory();
-  }
-  st.counters["zone"] = out.zone_tasks;
-  st.counters["inserted"] = out.inserted_tasks;
-  st.counters["solves"] = out.hierarchy_solves;
+  timeCycles(st, ctl, in, out);
 }
 
 // The paper's case-study-1 hierarchy with its three control points, or with the along-link
@@ -181,16 +174,8 @@ void BM_ControlCycleForearmObstacle(benchmark::State& st, double along_links_spa
   }
   in.goals[static_cast<std::size_t>(ctl.taskIndex("ee_position"))].desired =
       kin.X_B_tip().translation() + Eigen::Vector3d(0.2, -0.1, 0.15);
-  ctl.update(in, out);
-  for (auto _ : st) {
-    ctl.update(in, out);
-    benchmark::DoNotOptimize(out.qdot.data());
-    benchmark::ClobberMemory();
-  }
+  timeCycles(st, ctl, in, out);
   st.counters["points"] = static_cast<double>(in.obstacles.size());
-  st.counters["zone"] = out.zone_tasks;
-  st.counters["inserted"] = out.inserted_tasks;
-  st.counters["solves"] = out.hierarchy_solves;
 }
 
 struct KdlPeer {

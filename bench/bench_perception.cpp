@@ -51,6 +51,28 @@ const Scene& scene(std::int64_t meshes = 0) {
   return meshes ? kinova : primitives;
 }
 
+// The cell's floor and wall behind the arm, in the camera frame (X_CB: the base in the camera).
+struct CellPlanes {
+  Plane floor, wall;
+  explicit CellPlanes(const Isometry3d& X_CB)
+      : floor(Plane::fromPointNormal({0, 0, -0.01}, {0, 0, 1}).transformed(X_CB)),
+        wall(Plane::fromPointNormal({-1.5, 0, 0}, {1, 0, 0}).transformed(X_CB)) {}
+};
+
+// The scene without the person, rendered by r: the arm's visual geometry, the floor (label
+// floor_id) and the wall (floor_id + 1).
+void renderEmptyCell(DepthRenderer& r, const Scene& s, int floor_id) {
+  Kinematics kin(s.model);
+  kin.update(s.q);
+  const Isometry3d X_CB = s.X_BC.inverse();
+  const CellPlanes cell(X_CB);
+  r.begin();
+  drawRobot(r, kin, X_CB, true);
+  r.drawPlane(cell.floor, floor_id);
+  r.drawPlane(cell.wall, floor_id + 1);
+  r.finish();
+}
+
 // The padding the case studies use (meshes are padded once, at the filter's construction).
 ObstaclePerceptionOptions caseStudyOptions() {
   ObstaclePerceptionOptions o;
@@ -146,14 +168,7 @@ struct OcclusionBench {
         min_valid_m(std::max(perception.distanceEvaluator().options().min_valid_depth_m, 0.5)),
         max_valid_m(perception.distanceEvaluator().options().max_valid_depth_m) {
     DepthRenderer r(s.camera);
-    Kinematics kin(s.model);
-    kin.update(s.q);
-    const Isometry3d X_CB = s.X_BC.inverse();
-    r.begin();
-    drawRobot(r, kin, X_CB, true);
-    r.drawPlane(Plane::fromPointNormal({0, 0, -0.01}, {0, 0, 1}).transformed(X_CB), 10);
-    r.drawPlane(Plane::fromPointNormal({-1.5, 0, 0}, {1, 0, 0}).transformed(X_CB), 11);
-    r.finish();
+    renderEmptyCell(r, s, 10);
     const DepthImage empty = r.depth();
     perception.process(s.q, empty);
     observe(s, empty);
@@ -236,14 +251,13 @@ void BM_RenderKinectScene(benchmark::State& state) {
   const Isometry3d X_CB = s.X_BC.inverse();
   const std::vector<Shape> person{Shape::capsule(0.18, 0.8, translation({-0.3, 0.4, 0.5})),
                                   Shape::sphere(0.11, translation({-0.3, 0.4, 1.2}))};
-  const Plane floor = Plane::fromPointNormal({0, 0, -0.01}, {0, 0, 1}).transformed(X_CB);
-  const Plane wall = Plane::fromPointNormal({-1.5, 0, 0}, {1, 0, 0}).transformed(X_CB);
+  const CellPlanes cell(X_CB);
   for (auto _ : state) {
     r.begin();
     drawRobot(r, kin, X_CB, true);
     for (std::size_t i = 0; i < person.size(); ++i) r.draw(person[i], X_CB * person[i].X_parent_shape, static_cast<int>(i));
-    r.drawPlane(floor, 10);
-    r.drawPlane(wall, 11);
+    r.drawPlane(cell.floor, 10);
+    r.drawPlane(cell.wall, 11);
     r.finish();
     benchmark::DoNotOptimize(r.depth().data.data());
   }
@@ -255,14 +269,7 @@ BENCHMARK(BM_RenderKinectScene)->ArgNames({"threads", "robot"})->Args({1, 0})->A
 void BM_KinectNoise(benchmark::State& state) {
   const Scene& s = scene(1);
   DepthRenderer r(s.camera, RenderOptions{});
-  Kinematics kin(s.model);
-  kin.update(s.q);
-  const Isometry3d X_CB = s.X_BC.inverse();
-  r.begin();
-  drawRobot(r, kin, X_CB, true);
-  r.drawPlane(Plane::fromPointNormal({0, 0, -0.01}, {0, 0, 1}).transformed(X_CB), 0);
-  r.drawPlane(Plane::fromPointNormal({-1.5, 0, 0}, {1, 0, 0}).transformed(X_CB), 1);
-  r.finish();
+  renderEmptyCell(r, s, 0);
   const auto profile = state.range(0) ? setik::sim::CameraProfile::KinectV2 : setik::sim::CameraProfile::Ideal;
   setik::sim::DepthNoiseModel noise(setik::sim::SimulatedCameraConfig::fromProfile(profile).noise);
   DepthImage out = r.depth();

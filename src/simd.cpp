@@ -4,10 +4,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 
 namespace setik {
 
 namespace {
+// The levels' names, in the order of SimdLevel (toString(), SETIK_SIMD).
+constexpr const char* kSimdNames[] = {"sse2", "avx", "avx512"};
+
 SimdLevel detect() {
 #if defined(SETIK_X86_DISPATCH)
   __builtin_cpu_init();
@@ -24,9 +28,8 @@ SimdLevel capped(SimdLevel level) { return level < simdSupported() ? level : sim
 SimdLevel initial() {
   const char* env = std::getenv("SETIK_SIMD");
   if (!env || !*env) return simdSupported();
-  if (!std::strcmp(env, "sse2")) return SimdLevel::Sse2;
-  if (!std::strcmp(env, "avx")) return capped(SimdLevel::Avx);
-  if (!std::strcmp(env, "avx512")) return capped(SimdLevel::Avx512);
+  for (std::size_t i = 0; i < std::size(kSimdNames); ++i)
+    if (!std::strcmp(env, kSimdNames[i])) return capped(static_cast<SimdLevel>(i));
   std::fprintf(stderr, "setik: SETIK_SIMD=%s is not one of sse2, avx, avx512; using %s\n", env,
                toString(simdSupported()));
   return simdSupported();
@@ -52,12 +55,8 @@ SimdLevel setSimdLevel(SimdLevel level) {
 }
 
 const char* toString(SimdLevel level) {
-  switch (level) {
-    case SimdLevel::Sse2: return "sse2";
-    case SimdLevel::Avx: return "avx";
-    case SimdLevel::Avx512: return "avx512";
-  }
-  return "?";
+  const auto i = static_cast<std::size_t>(level);
+  return i < std::size(kSimdNames) ? kSimdNames[i] : "?";
 }
 
 }  // namespace setik

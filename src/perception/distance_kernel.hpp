@@ -10,20 +10,17 @@
 // float, no fused multiply-add), so the pixels counted and handed over are the same at every
 // width; a group of pixels is handed over in increasing u, as one pixel at a time would be.
 //
-// Written once over a vector type (Ops) and compiled for each instruction set: the baseline
-// (baseline_ops.hpp) in depth_distance.cpp, AVX and AVX-512 in kernels_avx*.cpp (each with its
-// -m flag and -ffp-contract=off). Internal linkage, so that each translation unit keeps its own copy.
-//
-// Ops provides: V (N floats), M (N lane flags); set1, load, loadPartial(p, n) (p[0..n) in the
-// first n lanes and 0 in the others, n < N, reading nothing past them), add, sub, mul, div,
-// max (max(a, b) = a > b ? a : b), min; select(m, a, b) (a where m, else b); hmin, hmax (over the
-// lanes); the ordered comparisons gt, ge, le, eq giving M; mand; bits(m) (lane j → bit j);
-// Counter: add(m) counts the set lanes of m, total() returns the count.
+// Written once over the float lanes of an instruction set (Ops: simd::Sse2, simd::Avx or
+// simd::Avx512 of float, src/simd/; lanes.hpp lists their operations) and instantiated for
+// each: the baseline (baseline_ops.hpp) in depth_distance.cpp, AVX and AVX-512 in
+// kernels_avx*.cpp (each with its -m flag and -ffp-contract=off). Internal linkage, so that each
+// translation unit keeps its own copy.
 #include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 
+#include "../simd/lanes.hpp"
 #include "setik/perception/depth_tiles.hpp"
 
 namespace setik::perception_detail {
@@ -63,24 +60,25 @@ void summarizeTilesAvx(const float* d, const float* x, std::size_t stride, int c
 void summarizeTilesAvx512(const float* d, const float* x, std::size_t stride, int cols, int rows,
                           const DepthBounds& b, DepthTiles::Summary* out);
 
+// Defines the three loops above of one instruction set (countRect##Level, ...) as those of its
+// float lanes Ops, in the file compiled for it (kernels_avx*.cpp).
+#define SETIK_DISTANCE_KERNELS(Level, Ops)                                                                    \
+  PixelCounts countRect##Level(const float* d, const float* x, std::size_t stride, int rows, const DepthBounds& b, \
+                               int ua, int ub) {                                                              \
+    return countRect<Ops>(d, x, stride, rows, b, ua, ub);                                                     \
+  }                                                                                                           \
+  PixelCounts scanRect##Level(const ScanRect& rect, const DepthBounds& b, int ua, int ub, float thr) {        \
+    return scanRect<Ops>(rect, b, ua, ub, thr);                                                               \
+  }                                                                                                           \
+  void summarizeTiles##Level(const float* d, const float* x, std::size_t stride, int cols, int rows,          \
+                             const DepthBounds& b, DepthTiles::Summary* out) {                                \
+    summarizeTiles<Ops>(d, x, stride, cols, rows, b, out);                                                    \
+  }
+
 namespace {
 
-// The number of set bits, without a library call where the popcnt instruction is not enabled.
-inline int countBits(unsigned x) {
-#if defined(__POPCNT__)
-  return std::popcount(x);
-#else
-  x = x - ((x >> 1) & 0x55555555u);
-  x = (x & 0x33333333u) + ((x >> 2) & 0x33333333u);
-  return static_cast<int>((((x + (x >> 4)) & 0x0F0F0F0Fu) * 0x01010101u) >> 24);
-#endif
-}
-
-// The n <= N floats at p (a whole group, or the partial last one).
-template <class Ops>
-typename Ops::V loadUpTo(const float* p, int n) {
-  return n == Ops::N ? Ops::load(p) : Ops::loadPartial(p, n);
-}
+using simd::countBits;
+using simd::loadUpTo;
 
 // The depth tests of DepthBounds on a group of pixels.
 template <class Ops>

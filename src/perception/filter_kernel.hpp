@@ -4,12 +4,13 @@
 // the virtual depth d > 0 and not (m valid and m <= d − t); a valid robot pixel is removed
 // (set to 0). The same float operations as one pixel at a time, at every width.
 //
-// Written once over a vector type (Ops, as in distance_kernel.hpp, plus: lt, mandnot(a, b) =
-// ¬a ∧ b, zeroWhere(m, v) = m ? 0 : v, store and storePartial(p, v, n), storeMask(p, m, n): n
-// bytes 0xFF where m, else 0), compiled for the baseline (baseline_ops.hpp) in self_filter.cpp
-// and for AVX and AVX-512 in kernels_avx*.cpp. Internal linkage, so that each translation unit
-// keeps its own copy.
+// Written once over the float lanes of an instruction set (src/simd/, as distance_kernel.hpp)
+// and instantiated for the baseline (baseline_ops.hpp) in self_filter.cpp and for AVX and
+// AVX-512 in kernels_avx*.cpp. Internal linkage, so that each translation unit keeps its own
+// copy.
 #include <cstdint>
+
+#include "../simd/lanes.hpp"
 
 namespace setik::perception_detail {
 
@@ -29,18 +30,13 @@ int filterRun(const float* in, const float* virt, float* out, std::uint8_t* mask
   typename Ops::Counter removed;
   for (int u = ua; u <= ub; u += N) {
     const int n = ub - u + 1 < N ? ub - u + 1 : N;
-    const V m = n == N ? Ops::load(in + u) : Ops::loadPartial(in + u, n);
-    const V d = n == N ? Ops::load(virt + u) : Ops::loadPartial(virt + u, n);
+    const V m = simd::loadUpTo<Ops>(in + u, n), d = simd::loadUpTo<Ops>(virt + u, n);
     const M valid = Ops::mand(Ops::gt(m, zero), Ops::lt(m, inf));
     const M front = Ops::mand(valid, Ops::le(m, Ops::sub(d, vt)));
     const M robot = Ops::mandnot(front, Ops::gt(d, zero));
     const M removes = Ops::mand(robot, valid);  // partial groups: the lanes past n load d = 0
     removed.add(removes);
-    if (n == N) {
-      Ops::store(out + u, Ops::zeroWhere(removes, m));
-    } else {
-      Ops::storePartial(out + u, Ops::zeroWhere(removes, m), n);
-    }
+    simd::storeUpTo<Ops>(out + u, Ops::zeroWhere(removes, m), n);
     if (mask) Ops::storeMask(mask + u, robot, n);
   }
   return removed.total();

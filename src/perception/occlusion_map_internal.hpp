@@ -2,10 +2,13 @@
 // What the files of OcclusionMap (occlusion_*.cpp) share: the pyramid's number of levels, the
 // foreground depth of "no foreground", and the per-pixel kernels of a frame
 // (occlusion_pixels.cpp), which the classification of a frame (occlusion_classify.cpp) and the
-// pyramid (occlusion_pyramid.cpp) call. Private to src/perception.
+// pyramid (occlusion_pyramid.cpp) call, with their SIMD parts. Private to src/perception.
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
+
+#include "../simd/lanes.hpp"
 
 namespace setik::occlusion_detail {
 
@@ -36,4 +39,110 @@ void classifyPixels(const float* depth, const std::uint8_t* robot_px, const floa
                     std::size_t pixels, float lo, float hi, float tol0, float tol1, float* md, float* st,
                     std::uint8_t* raw_fg, std::uint8_t* rb0);
 
+// The SIMD parts of the three, several pixels at a time, written once over the float lanes of an
+// instruction set (Ops, src/simd/) with the same float operations as the scalar loops of
+// occlusion_pixels.cpp, so that every level gives the same bytes and depths. Instantiated for
+// SSE2 in occlusion_pixels.cpp and for AVX and AVX-512 in kernels_avx*.cpp; the function of the
+// level in use is chosen per call there. Each does whole groups of Ops::N pixels and returns
+// where it stopped; the scalar loop does the rest.
+//  * min4Groups: min4()'s out[x] from x = 0.
+//  * edgeGroups: row v of markEdges() for 0 < v < h − 1 (d and edge point to the row), from
+//    column 1 while a group's right neighbours are in the row.
+//  * classifyGroups: classifyPixels() from pixel 0.
+using Min4Fn = int (*)(const float* a, const float* b, const float* c, const float* d, float* out, int n);
+using EdgeGroupsFn = int (*)(const float* d, std::uint8_t* edge, int w, float lo, float hi, float tol0, float tol1);
+using ClassifyGroupsFn = std::size_t (*)(const float* depth, const std::uint8_t* robot_px, const float* arm_depth,
+                                         const std::uint8_t* edge, std::size_t pixels, float lo, float hi, float tol0,
+                                         float tol1, float* md, float* st, std::uint8_t* raw_fg, std::uint8_t* rb0);
+
+// Defines the three SIMD parts above of one instruction set (min4Groups##Level, ...) as those of
+// its float lanes Ops, in the file compiled for it (kernels_avx*.cpp).
+#define SETIK_OCCLUSION_KERNELS(Level, Ops)                                                                       \
+  int min4Groups##Level(const float* a, const float* b, const float* c, const float* d, float* out, int n) {     \
+    return min4Groups<Ops>(a, b, c, d, out, n);                                                                   \
+  }                                                                                                               \
+  int edgeGroups##Level(const float* d, std::uint8_t* edge, int w, float lo, float hi, float tol0, float tol1) { \
+    return edgeGroups<Ops>(d, edge, w, lo, hi, tol0, tol1);                                                       \
+  }                                                                                                               \
+  std::size_t classifyGroups##Level(const float* depth, const std::uint8_t* robot_px, const float* arm_depth,     \
+                                    const std::uint8_t* edge, std::size_t pixels, float lo, float hi, float tol0, \
+                                    float tol1, float* md, float* st, std::uint8_t* raw_fg, std::uint8_t* rb0) {  \
+    return classifyGroups<Ops>(depth, robot_px, arm_depth, edge, pixels, lo, hi, tol0, tol1, md, st, raw_fg, rb0); \
+  }
+int min4GroupsAvx(const float* a, const float* b, const float* c, const float* d, float* out, int n);
+int min4GroupsAvx512(const float* a, const float* b, const float* c, const float* d, float* out, int n);
+int edgeGroupsAvx(const float* d, std::uint8_t* edge, int w, float lo, float hi, float tol0, float tol1);
+int edgeGroupsAvx512(const float* d, std::uint8_t* edge, int w, float lo, float hi, float tol0, float tol1);
+std::size_t classifyGroupsAvx(const float* depth, const std::uint8_t* robot_px, const float* arm_depth,
+                              const std::uint8_t* edge, std::size_t pixels, float lo, float hi, float tol0, float tol1,
+                              float* md, float* st, std::uint8_t* raw_fg, std::uint8_t* rb0);
+std::size_t classifyGroupsAvx512(const float* depth, const std::uint8_t* robot_px, const float* arm_depth,
+                                 const std::uint8_t* edge, std::size_t pixels, float lo, float hi, float tol0,
+                                 float tol1, float* md, float* st, std::uint8_t* raw_fg, std::uint8_t* rb0);
+
+namespace {
+
+template <class Ops>
+int min4Groups(const float* a, const float* b, const float* c, const float* d, float* out, int n) {
+  int x = 0;
+  for (; x + Ops::N <= n; x += Ops::N)
+    Ops::store(out + x, Ops::min(Ops::min(Ops::load(a + x), Ops::load(b + x)), Ops::min(Ops::load(c + x), Ops::load(d + x))));
+  return x;
+}
+
+template <class Ops>
+int edgeGroups(const float* d, std::uint8_t* edge, int w, float lo, float hi, float tol0, float tol1) {
+  using V = typename Ops::V;
+  using M = typename Ops::M;
+  const V vlo = Ops::set1(lo), vhi = Ops::set1(hi), vt0 = Ops::set1(tol0), vt1 = Ops::set1(tol1);
+  auto ok = [&](V z) { return Ops::mand(Ops::gt(z, vlo), Ops::le(z, vhi)); };
+  int u = 1;
+  for (; u + Ops::N + 1 <= w; u += Ops::N) {
+    const float* c = d + u;
+    const V z = Ops::load(c);
+    const V tol = Ops::add(vt0, Ops::mul(vt1, z));
+    M e = Ops::none();
+    for (const float* n : {c - 1, c + 1, c - w, c + w}) {
+      const V zn = Ops::load(n);
+      e = Ops::mor(e, Ops::mand(ok(zn), Ops::gt(Ops::abs(Ops::sub(z, zn)), tol)));
+    }
+    Ops::storeMask(edge + u, Ops::mand(e, ok(z)), Ops::N, 1);
+  }
+  return u;
+}
+
+// Branch-free: the rule of classifyPixels() evaluated for every case, and selected.
+template <class Ops>
+std::size_t classifyGroups(const float* depth, const std::uint8_t* robot_px, const float* arm_depth,
+                           const std::uint8_t* edge, std::size_t pixels, float lo, float hi, float tol0, float tol1,
+                           float* md, float* st, std::uint8_t* raw_fg, std::uint8_t* rb0) {
+  using V = typename Ops::V;
+  using M = typename Ops::M;
+  constexpr int N = Ops::N;
+  const V vlo = Ops::set1(lo), vhi = Ops::set1(hi), vt0 = Ops::set1(tol0), vt1 = Ops::set1(tol1);
+  const V zero = Ops::set1(0.0f), tenth = Ops::set1(0.1f), inf = Ops::set1(std::numeric_limits<float>::infinity());
+  std::size_t p0 = 0;
+  for (; p0 + N <= pixels; p0 += N) {
+    const V d = Ops::load(depth + p0);
+    const M valid = Ops::mand(Ops::lt(Ops::abs(d), inf), Ops::mand(Ops::gt(d, vlo), Ops::le(d, vhi)));
+    const M robot = robot_px ? Ops::maskFromBytes(robot_px + p0) : Ops::none();
+    const M mixed = Ops::maskFromBytes(edge + p0);
+    const V s = Ops::load(st + p0);
+    const V tol = Ops::add(vt0, Ops::mul(vt1, s));
+    const V arm = arm_depth ? Ops::load(arm_depth + p0) : zero;
+    const V arm_or_0 = Ops::select(Ops::gt(arm, zero), arm, zero);
+    Ops::store(md + p0, Ops::select(valid, d, Ops::select(robot, arm_or_0, vhi)));
+    const M jump = Ops::mor(Ops::eq(s, zero), Ops::gt(d, Ops::add(s, tol)));
+    const M within = Ops::ge(d, Ops::sub(s, tol));
+    const V mean = Ops::add(s, Ops::mul(tenth, Ops::sub(d, s)));
+    const V kept = Ops::select(mixed, s, Ops::select(jump, d, Ops::select(within, mean, s)));
+    Ops::store(st + p0, Ops::select(robot, s, Ops::select(valid, kept, zero)));
+    const M fg = Ops::mandnot(Ops::mor(robot, mixed), Ops::mandnot(jump, Ops::mandnot(within, valid)));
+    Ops::storeMask(rb0 + p0, robot, N, 1);
+    Ops::storeMask(raw_fg + p0, fg, N, 1);
+  }
+  return p0;
+}
+
+}  // namespace
 }  // namespace setik::occlusion_detail

@@ -6,18 +6,16 @@
 // ray parallel to the cylinder's axis or to a box face, overflow) is handed to the caller's
 // one-pixel fallback.
 //
-// The kernel is written once, over a vector type (Ops), and compiled for each instruction set:
-// SSE2 in cast_kernel_sse2.cpp, AVX and AVX-512 in cast_kernel_avx*.cpp, each compiled with its
-// -m flag and -ffp-contract=off (no fused multiply-add, which would round differently).
-// Everything here has internal linkage so that each translation unit keeps its own copy.
-//
-// Ops provides: V (N doubles), M (N lane flags); set1, load, add, sub, mul, div, sqrt; the
-// ordered comparisons lt, gt, ge, eq and unord (either is NaN) giving M; none, mor, mnot,
-// mandnot(a, b) = ¬a ∧ b; select(m, p, q) = m ? p : q; bits(m) (lane j → bit j); storeFloats
-// (N floats, rounded to nearest as static_cast<float>); loadPartial(p, n): p[0..n) in the first
-// n lanes (n < N), without reading past them.
+// The kernel is written once, over the double lanes of an instruction set (Ops: simd::Sse2,
+// simd::Avx or simd::Avx512 of double, src/simd/), and instantiated for each: SSE2, the x86-64
+// baseline, in depth_renderer.cpp; AVX and AVX-512 in cast_kernel_avx.cpp and
+// cast_kernel_avx512.cpp, compiled with their -m flag and -ffp-contract=off (no fused
+// multiply-add, which would round differently). Everything here has internal linkage so that
+// each translation unit keeps its own copy.
 #include <cstddef>
 #include <cstdint>
+
+#include "../simd/lanes.hpp"
 
 namespace setik::render_detail {
 
@@ -43,7 +41,8 @@ struct CastImage {
   void* ctx;
 };
 
-// Casts the pixels [ua, ub] × [va, vend) (ua <= ub).
+// Casts the pixels [ua, ub] × [va, vend) (ua <= ub), with AVX or AVX-512 (castRect<Ops> below
+// for the others).
 void castRectAvx(const CastConstants& k, const CastImage& image, int ua, int ub, int va, int vend);
 void castRectAvx512(const CastConstants& k, const CastImage& image, int ua, int ub, int va, int vend);
 
@@ -54,7 +53,7 @@ void castRectWith(const CastConstants& k, const CastImage& im, int ua, int ub, i
   using V = typename Ops::V;
   using M = typename Ops::M;
   constexpr int N = Ops::N;
-  constexpr int kAll = (1 << N) - 1;
+  constexpr unsigned kAll = (1u << N) - 1;
   const V ax = Ops::set1(k.a[0]), ay = Ops::set1(k.a[1]), az = Ops::set1(k.a[2]);
   const V bxx = Ops::set1(k.bx[0]), bxy = Ops::set1(k.bx[1]), bxz = Ops::set1(k.bx[2]);
   const V byx = Ops::set1(k.by[0]), byy = Ops::set1(k.by[1]), byz = Ops::set1(k.by[2]);
@@ -66,9 +65,8 @@ void castRectWith(const CastConstants& k, const CastImage& im, int ua, int ub, i
       const std::size_t i = static_cast<std::size_t>(v) * im.width + u;
       // The last group of the row may be partial: its lanes past ub are neither cast nor written.
       const int n = ub - u + 1 < N ? ub - u + 1 : N;
-      const int lanes = (1 << n) - 1;
-      const V x = n == N ? Ops::load(im.rx + i) : Ops::loadPartial(im.rx + i, n);
-      const V y = n == N ? Ops::load(im.ry + i) : Ops::loadPartial(im.ry + i, n);
+      const unsigned lanes = (1u << n) - 1;
+      const V x = simd::loadUpTo<Ops>(im.rx + i, n), y = simd::loadUpTo<Ops>(im.ry + i, n);
       const V d[3] = {Ops::add(Ops::add(ax, Ops::mul(x, bxx)), Ops::mul(y, byx)),
                       Ops::add(Ops::add(ay, Ops::mul(x, bxy)), Ops::mul(y, byy)),
                       Ops::add(Ops::add(az, Ops::mul(x, bxz)), Ops::mul(y, byz))};
@@ -105,15 +103,15 @@ void castRectWith(const CastConstants& k, const CastImage& im, int ua, int ub, i
       M hit = Ops::mnot(Ops::mor(miss, Ops::mor(Ops::gt(t0, t1), Ops::lt(t1, zero))));
       const V t = Ops::select(Ops::ge(t0, zn), t0, t1);
       hit = Ops::mandnot(Ops::lt(t, zn), hit);
-      const int m_off = Ops::bits(off) & lanes, m_hit = Ops::bits(hit) & lanes & ~m_off;
+      const unsigned m_off = Ops::bits(off) & lanes, m_hit = Ops::bits(hit) & lanes & ~m_off;
       if (!(m_off | m_hit)) continue;
       alignas(64) float z[N];
       Ops::storeFloats(z, t);
       for (int j = 0; j < n; ++j) {
         float& dst = im.depth[i + j];
-        if (m_off & (1 << j)) {
+        if (m_off & (1u << j)) {
           im.fallback(im.ctx, u + j, v);
-        } else if ((m_hit & (1 << j)) && (dst == 0.0f || z[j] < dst)) {
+        } else if ((m_hit & (1u << j)) && (dst == 0.0f || z[j] < dst)) {
           dst = z[j];
           if (im.labels) im.labels[i + j] = k.id;
         }

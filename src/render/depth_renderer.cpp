@@ -1,7 +1,7 @@
 // DepthRenderer (depth_renderer.hpp): construction, the frame (begin, draw, drawPlane, finish),
 // the rasterization of a primitive over its rectangle, and the helper thread of threads = 2.
 // Elsewhere: the ray–shape intersection (ray_intersect.cpp), the culling by tiles
-// (tile_culling.cpp), the rectangle casts (cast_kernel_sse2.cpp, cast_kernel_avx*.cpp).
+// (tile_culling.cpp), the rectangle casts (cast_kernel.hpp; SSE2 here, cast_kernel_avx*.cpp).
 #include "setik/render/depth_renderer.hpp"
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "../simd/sse2.hpp"
 #include "cast_kernel.hpp"
 #include "depth_renderer_internal.hpp"
 #include "setik/error.hpp"
@@ -32,7 +33,7 @@ CastRectFn castRectFor([[maybe_unused]] SimdLevel level) {
   if (level == SimdLevel::Avx) return render_detail::castRectAvx;
 #endif
 #if defined(__SSE2__)
-  return render_detail::castRectSse2;
+  return render_detail::castRect<simd::Sse2<double>>;
 #else
   return nullptr;
 #endif
@@ -207,26 +208,35 @@ void DepthRenderer::rasterize(const Primitive& p, int v_begin, int v_end) {
   const double* ry = camera_.raysY();
   const double zn = options_.near_clip_m;
   const int id = p.id;
-  if (p.plane) {
-    const Eigen::Vector3d& n = p.plane_C.normal;
-    const double offset = p.plane_C.offset_m;
-    for (int v = vb; v < ve; ++v) {
+  // Depth t (and the label) into pixel u of a row where it is nearer than what is there.
+  auto keepNearer = [id](float* drow, std::int32_t* lrow, int u, double t) {
+    const float z = static_cast<float>(t);
+    if (drow[u] == 0.0f || z < drow[u]) {
+      drow[u] = z;
+      if (lrow) lrow[u] = id;
+    }
+  };
+  // pixel(u, base, drow, lrow) for the pixels [ua, ub] × [va, vend): base is the row's first ray
+  // index, drow and lrow its depths and labels (nullptr: none).
+  auto eachPixel = [&](int ua, int ub, int va, int vend, auto&& pixel) {
+    for (int v = va; v < vend; ++v) {
       float* drow = depth_.row(v);
       std::int32_t* lrow = options_.labels ? labels_.row(v) : nullptr;
       const std::size_t base = static_cast<std::size_t>(v) * w;
-      for (int u = r.u0; u <= r.u1; ++u) {
-        const double x = rx[base + u], y = ry[base + u];
-        const double den = n.x() * x + n.y() * y + n.z();
-        if (!(den != 0.0)) continue;  // also skips NaN rays
-        const double t = offset / den;
-        if (!(t >= zn) || !std::isfinite(t)) continue;
-        const float z = static_cast<float>(t);
-        if (drow[u] == 0.0f || z < drow[u]) {
-          drow[u] = z;
-          if (lrow) lrow[u] = id;
-        }
-      }
+      for (int u = ua; u <= ub; ++u) pixel(u, base, drow, lrow);
     }
+  };
+  if (p.plane) {
+    const Eigen::Vector3d& n = p.plane_C.normal;
+    const double offset = p.plane_C.offset_m;
+    eachPixel(r.u0, r.u1, vb, ve, [&](int u, std::size_t base, float* drow, std::int32_t* lrow) {
+      const double x = rx[base + u], y = ry[base + u];
+      const double den = n.x() * x + n.y() * y + n.z();
+      if (!(den != 0.0)) return;  // also skips NaN rays
+      const double t = offset / den;
+      if (!(t >= zn) || !std::isfinite(t)) return;
+      keepNearer(drow, lrow, u, t);
+    });
     return;
   }
   const Shape& shape = p.shape;
@@ -237,22 +247,13 @@ void DepthRenderer::rasterize(const Primitive& p, int v_begin, int v_end) {
     // BVH ray cast; the depth already in the pixel bounds the search (only nearer hits count).
     // Hits nearer than the near clip are skipped, so a cut mesh shows its far side.
     const TriangleMesh& mesh = *shape.mesh;
-    for (int v = vb; v < ve; ++v) {
-      float* drow = depth_.row(v);
-      std::int32_t* lrow = options_.labels ? labels_.row(v) : nullptr;
-      const std::size_t base = static_cast<std::size_t>(v) * w;
-      for (int u = r.u0; u <= r.u1; ++u) {
-        const double x = rx[base + u], y = ry[base + u];
-        if (std::isnan(x)) continue;
-        double t;
-        if (!mesh.raycast(o_S, a + x * bx + y * by, zn, drow[u] > 0.0f ? drow[u] : kInf, t)) continue;
-        const float z = static_cast<float>(t);
-        if (drow[u] == 0.0f || z < drow[u]) {
-          drow[u] = z;
-          if (lrow) lrow[u] = id;
-        }
-      }
-    }
+    eachPixel(r.u0, r.u1, vb, ve, [&](int u, std::size_t base, float* drow, std::int32_t* lrow) {
+      const double x = rx[base + u], y = ry[base + u];
+      if (std::isnan(x)) return;
+      double t;
+      if (!mesh.raycast(o_S, a + x * bx + y * by, zn, drow[u] > 0.0f ? drow[u] : kInf, t)) return;
+      keepNearer(drow, lrow, u, t);
+    });
     return;
   }
   // One pixel u of the row starting at ray index `base`: its ray against the shape (intersect()).
@@ -264,11 +265,7 @@ void DepthRenderer::rasterize(const Primitive& p, int v_begin, int v_end) {
     if (!intersect(shape, o_S, d_S, t0, t1)) return;
     const double t = t0 >= zn ? t0 : t1;
     if (t < zn) return;
-    const float z = static_cast<float>(t);
-    if (drow[u] == 0.0f || z < drow[u]) {
-      drow[u] = z;
-      if (lrow) lrow[u] = id;
-    }
+    keepNearer(drow, lrow, u, t);
   };
   // Cylinders and boxes, several pixels at a time (cast_kernel.hpp), bit-identical to pixel().
   const CastRectFn cast_rect =
@@ -308,12 +305,7 @@ void DepthRenderer::rasterize(const Primitive& p, int v_begin, int v_end) {
   // Pixels [ua, ub] × [va, ve).
   auto pixels = [&](int ua, int ub, int va, int vend) {
     if (cast_rect) return cast_rect(k, image, ua, ub, va, vend);
-    for (int v = va; v < vend; ++v) {
-      float* drow = depth_.row(v);
-      std::int32_t* lrow = options_.labels ? labels_.row(v) : nullptr;
-      const std::size_t base = static_cast<std::size_t>(v) * w;
-      for (int u = ua; u <= ub; ++u) pixel(u, base, drow, lrow);
-    }
+    eachPixel(ua, ub, va, vend, pixel);
   };
   if (p.n_balls == 0) return pixels(r.u0, r.u1, vb, ve);
   // A tile is drawn when its cone meets one of the primitive's balls (tile_culling.cpp).

@@ -1,12 +1,11 @@
 #pragma once
 // What the files of DepthRenderer share (depth_renderer.cpp, ray_intersect.cpp,
-// tile_culling.cpp, cast_kernel_sse2.cpp): the primitive a draw records, the tiles' cones and
-// the culling of primitives by tiles, and the SSE2 rectangle cast. Private to src/render.
+// tile_culling.cpp): the primitive a draw records, the tiles' cones and the culling of
+// primitives by tiles. Private to src/render.
 #include <Eigen/Geometry>
 #include <limits>
 #include <vector>
 
-#include "cast_kernel.hpp"
 #include "setik/camera.hpp"
 #include "setik/numeric.hpp"
 #include "setik/render/depth_renderer.hpp"
@@ -60,10 +59,6 @@ bool boundingBalls(const Shape& shape, const Eigen::Isometry3d& X_CS, int& n, Ei
 // Whether tile cone `c` meets one of primitive p's balls (p.n_balls > 0), i.e. whether the
 // tile may hold a pixel that hits p.
 bool tileHits(const DepthRenderer::TileCone& c, const DepthRenderer::Primitive& p);
-
-// The rectangle cast of cast_kernel.hpp with SSE2 (cast_kernel_sse2.cpp; defined where the
-// compiler targets SSE2).
-void castRectSse2(const CastConstants& k, const CastImage& image, int ua, int ub, int va, int vend);
 
 }  // namespace render_detail
 }  // namespace setik
