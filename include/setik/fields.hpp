@@ -34,11 +34,38 @@ struct Field {
   M T::*member;
   std::string_view doc;   // one line: meaning, units, what 0 or inf mean
   bool per_run = false;   // (summaries) meaningful for one run only, not for a sweep's totals
+  std::string_view yaml_key = {};  // its YAML key where that differs from `key` (set by inYaml)
+
+  // The key of the YAML files (and of the reference tables): yaml_key, else key.
+  constexpr std::string_view yamlKey() const { return yaml_key.empty() ? key : yaml_key; }
+  // The same field under another YAML key (`offset` for p_link): the Python attribute keeps `key`.
+  constexpr Field inYaml(std::string_view yaml) const {
+    Field f = *this;
+    f.yaml_key = yaml;
+    return f;
+  }
 };
 template <class T, class M>
 Field(const char*, M T::*, const char*) -> Field<T, M>;
 template <class T, class M>
 Field(const char*, M T::*, const char*, bool) -> Field<T, M>;
+
+// A field that the struct's own YAML reading reads (a key with rules of its own: a choice of
+// spellings, a size given by the robot, several tasks from one entry), or that YAML does not
+// have at all (yaml_key kNotInYaml): the reading derived from the list (readFields) leaves it
+// alone; the Python attributes, JSON and the tables take it as any other field.
+template <class T, class M>
+struct OwnYamlField : Field<T, M> {};
+template <class T, class M>
+constexpr OwnYamlField<T, M> ownYaml(const Field<T, M>& f) {
+  return {f};
+}
+inline constexpr std::string_view kNotInYaml = "-";
+
+template <class F>
+inline constexpr bool kIsOwnYaml = false;
+template <class T, class M>
+inline constexpr bool kIsOwnYaml<OwnYamlField<T, M>> = true;
 
 template <class T>
 concept HasFields = requires { T::fields(); };
@@ -53,6 +80,14 @@ struct IsFieldsList<std::vector<E, A>> : std::true_type {};
 template <HasFields T, class F>
 constexpr void forEachField(F&& f) {
   std::apply([&f](const auto&... field) { (f(field), ...); }, T::fields());
+}
+
+// f(field) for each field of T that the reading derived from the list reads (not ownYaml ones).
+template <HasFields T, class F>
+constexpr void forEachYamlField(F&& f) {
+  forEachField<T>([&f](const auto& field) {
+    if constexpr (!kIsOwnYaml<std::remove_cvref_t<decltype(field)>>) f(field);
+  });
 }
 
 // The key path of the first field in which a and b differ ("" when none does; a nested

@@ -3,6 +3,7 @@
 #include "setik/tasks/task_yaml.hpp"
 #include "setik/control/controller_yaml.hpp"
 #include "setik/error.hpp"
+#include "setik/yaml/field_yaml.hpp"
 
 namespace setik {
 
@@ -58,7 +59,7 @@ ControllerConfig readControllerConfig(YamlReader r, const RobotModel& model) {
   if (r.has("solver")) c.solver.activation = parseActivationMode(r.string("solver"), r.file(), r.keyPath("solver"));
   if (r.has("composition"))
     c.solver.composition = parseComposition(r.string("composition"), r.file(), r.keyPath("composition"));
-  c.solver.damping = r.boolean("damping", c.solver.damping);
+  readFields(r, c.solver);
   if (r.has("insert_beyond_safety"))
     r.fail("insert_beyond_safety",
            "was removed: obstacle tasks now estimate how fast the obstacle approaches (∂σ/∂t) and the "
@@ -66,14 +67,7 @@ ControllerConfig readControllerConfig(YamlReader r, const RobotModel& model) {
            "distance is crossed (obstacle task keys estimate_rate, rate_filter_s, max_approach_mps); "
            "delete the key");
   if (r.has("limits")) c.solver.limits = parseLimitMode(r.string("limits"), r.file(), r.keyPath("limits"));
-  c.solver.control_period_s = r.number("control_period_s", c.solver.control_period_s);
-  c.solver.min_inserted_s = r.number("min_inserted_s", c.solver.min_inserted_s);
-  c.solver.removal_margin_fraction = r.number("removal_margin_fraction", c.solver.removal_margin_fraction);
-  c.solver.removal_release_s = r.number("removal_release_s", c.solver.removal_release_s);
-  c.solver.stall_time_s = r.number("stall_time_s", c.solver.stall_time_s);
-  c.solver.stall_min_error = r.number("stall_min_error", c.solver.stall_min_error);
-  c.solver.stall_progress_fraction = r.number("stall_progress_fraction", c.solver.stall_progress_fraction);
-  c.acceleration_time_s = r.number("acceleration_time_s", c.acceleration_time_s);
+  readFields(r, c);
   if (r.has("acceleration_limits_rad_s2")) {
     const auto a = r.numbers("acceleration_limits_rad_s2", model.dof());
     c.acceleration_limits = Eigen::Map<const Eigen::VectorXd>(a.data(), model.dof());
@@ -89,7 +83,8 @@ ControllerConfig readControllerConfig(YamlReader r, const RobotModel& model) {
   for (std::size_t l = 0; l < levels.size(); ++l) {
     YamlReader lr(levels[l], r.file(), r.itemPath("hierarchy", l));
     LevelConfig level;
-    level.name = lr.string("name", "level" + std::to_string(l + 1));
+    level.name = "level" + std::to_string(l + 1);
+    readFields(lr, level);
     const auto tasks = lr.sequence("tasks");
     if (tasks.empty()) lr.fail("tasks", "a level needs at least one task");
     for (std::size_t k = 0; k < tasks.size(); ++k) {

@@ -1,11 +1,14 @@
 #include "setik/report/reference_tables.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
+#include <variant>
 #include <string_view>
 #include <type_traits>
 #include <vector>
 
+#include "setik/control/config.hpp"
 #include "setik/control/servo_slowdown.hpp"
 #include "setik/fields.hpp"
 #include "setik/online/perception_spec.hpp"
@@ -28,6 +31,9 @@ std::string typeName() {
   else if constexpr (std::is_same_v<M, std::optional<double>>) return "number or null";
   else if constexpr (std::is_same_v<M, std::string>) return "text";
   else if constexpr (std::is_same_v<M, Eigen::Vector3d>) return "[x, y, z]";
+  else if constexpr (std::is_same_v<M, Eigen::VectorXd>) return "list of numbers";
+  else if constexpr (std::is_same_v<M, Eigen::Quaterniond>) return "rotation";
+  else if constexpr (std::is_enum_v<M>) return "choice";
   else static_assert(!sizeof(M), "a field type the tables cannot name");
 }
 
@@ -42,14 +48,19 @@ std::string cell(std::string_view text) {
 }
 
 // A table of T's fields with the defaults of `defaults`; with `show_defaults` false (outputs,
-// not settings) the default column is left out.
+// not settings) the default column is left out; with `python` a column gives the Python
+// attribute beside the YAML key ("—": not a YAML key).
 template <HasFields T>
-std::string table(const T& defaults, bool show_defaults) {
-  std::string out = show_defaults ? "| key | type | default | meaning |\n|---|---|---|---|\n"
-                                  : "| key | type | meaning |\n|---|---|---|\n";
+std::string table(const T& defaults, bool show_defaults, bool python = false) {
+  std::string out = std::string("| key | ") + (python ? "Python | " : "") + "type | " +
+                    (show_defaults ? "default | " : "") + "meaning |\n|---|" + (python ? "---|" : "") + "---|" +
+                    (show_defaults ? "---|" : "") + "---|\n";
   forEachField<T>([&](const auto& f) {
     using M = std::remove_cvref_t<decltype(defaults.*(f.member))>;
-    out += "| `" + std::string(f.key) + "` | " + typeName<M>() + " | ";
+    const bool in_yaml = f.yamlKey() != kNotInYaml;
+    out += "| " + (in_yaml ? "`" + std::string(f.yamlKey()) + "`" : std::string("—")) + " | ";
+    if (python) out += "`" + std::string(f.key) + "` | ";
+    out += typeName<M>() + " | ";
     if (show_defaults) {
       const std::string value = fieldText(defaults.*(f.member));
       out += (value.empty() ? "" : "`" + value + "`") + " | ";
@@ -62,6 +73,21 @@ std::string table(const T& defaults, bool show_defaults) {
 template <HasFields T>
 std::string section(std::string_view heading, std::string_view text, const T& defaults, bool show_defaults = true) {
   return "\n## " + std::string(heading) + "\n\n" + std::string(text) + "\n\n" + table(defaults, show_defaults);
+}
+
+// A section per task type of the registry: its `type:` and the other spellings, its summary,
+// its fields by YAML key and Python attribute.
+template <class... Config>
+std::string taskSections(std::variant<Config...>*) {
+  std::string out;
+  auto add = [&out](const auto& c) {
+    using C = std::remove_cvref_t<decltype(c)>;
+    out += "\n## Task `type: " + std::string(C::kType) + "`";
+    for (std::string_view alias : C::kYamlAliases) out += ", `" + std::string(alias) + "`";
+    out += "\n\n" + std::string(C::kSummary) + "\n\n" + table(c, true, true);
+  };
+  (add(Config{}), ...);
+  return out;
 }
 
 }  // namespace
@@ -93,6 +119,14 @@ std::string referenceTables() {
   out += section("`controller.servo:`",
                  "The `servo_slowdown` comparison controller (a reduction of MoveIt Servo's slow-down).",
                  ServoSlowdownConfig{});
+  out += "\n## `controller:`\n\nThe solver's options stand in the `controller:` mapping itself (docs/simulation.md); "
+         "`velocity_limits`, `acceleration_limits_rad_s2` take one value per joint. Also `control_points` "
+         "(`paper`, a list of `{name, link, offset, radius_m}` or `{along_links: {spacing_m, padding_m, links}}`) "
+         "and `hierarchy` (a list of levels `{name, tasks}`, highest priority first, the tasks below). "
+         "Python: `setik.SolverConfig`, `setik.ControllerConfig`; a task type's class is its config's name "
+         "(`setik.PositionTaskConfig`, …).\n\n" +
+         table(SolverConfig{}, true, true) + "\n" + table(ControllerConfig{}, true, true);
+  out += taskSections(static_cast<TaskConfig*>(nullptr));
   out += section("Sweep options (sweep.json `options`)",
                  "`setik sweep` options (docs/sweeps.md), written to sweep.json; also `threads` and the shard.",
                  sweep);

@@ -7,11 +7,6 @@ namespace setik {
 namespace {
 constexpr double kMinNorm = 1e-9;  // below: a zero vector (config: an error; goal: ignored)
 
-void requireDirection(const Eigen::Vector3d& v, const std::string& source, const std::string& field) {
-  detail::requireFiniteVec(v, source, field);
-  if (v.norm() < kMinNorm) throw Error(source, field, "must not be zero");
-}
-
 // A unit vector ⟂ n (unit): n × the base axis least aligned with n, so never degenerate.
 Eigen::Vector3d perpendicular(const Eigen::Vector3d& n) {
   Eigen::Index i = 0;
@@ -20,30 +15,15 @@ Eigen::Vector3d perpendicular(const Eigen::Vector3d& n) {
 }
 }  // namespace
 
-void AxisAlignmentTaskConfig::validate(const TaskSetup& setup, const std::string& source,
-                                       const std::string& field) const {
-  if (name.empty()) throw Error(source, detail::sub(field, "name"), "must not be empty");
-  detail::resolveLink(setup.robot(), link, source, detail::sub(field, "link"));
-  requireDirection(axis_link, source, detail::sub(field, "axis_link"));
-  requireDirection(direction_B, source, detail::sub(field, "direction_B"));
-  detail::requireGain(gain_per_s, source, detail::sub(field, "gain_per_s"));
+void AxisAlignmentTaskConfig::validate(const TaskSetup&, const std::string& source, const std::string& field) const {
+  if (axis_link.norm() < kMinNorm) throw Error(source, detail::sub(field, "axis_link"), "must not be zero");
+  if (direction_B.norm() < kMinNorm) throw Error(source, detail::sub(field, "direction_B"), "must not be zero");
 }
 
-std::unique_ptr<Task> AxisAlignmentTaskConfig::build(const TaskSetup& setup) const {
-  return std::make_unique<AxisAlignmentTask>(*this, setup.robot());
-}
-
-void AxisAlignmentTaskConfig::readYaml(detail::YamlReader& r, const TaskSetup&, std::string_view,
-                                       std::vector<AxisAlignmentTaskConfig>& out) {
-  AxisAlignmentTaskConfig c;
-  c.name = r.string("name", c.name);
-  c.link = r.string("link", c.link);
-  c.axis_link = r.vec3("axis", c.axis_link);  // finite: the reader refuses .nan and .inf
-  if (c.axis_link.norm() < kMinNorm) r.fail("axis", "must be non-zero (a body axis in the link frame)");
-  c.direction_B = r.vec3("direction", c.direction_B);
-  if (c.direction_B.norm() < kMinNorm) r.fail("direction", "must be non-zero (a direction in the base frame)");
-  c.gain_per_s = detail::readGain(r, "gain_per_s", c.gain_per_s);
-  out.push_back(c);
+void AxisAlignmentTaskConfig::readOwnYaml(detail::YamlReader& r, const TaskSetup&) {
+  // finite: the reader refuses .nan and .inf
+  if (axis_link.norm() < kMinNorm) r.fail("axis", "must be non-zero (a body axis in the link frame)");
+  if (direction_B.norm() < kMinNorm) r.fail("direction", "must be non-zero (a direction in the base frame)");
 }
 
 Eigen::Vector3d axisAlignmentError(const Eigen::Vector3d& a, const Eigen::Vector3d& d,

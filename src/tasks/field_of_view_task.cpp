@@ -4,13 +4,7 @@
 
 namespace setik {
 
-void FieldOfViewTaskConfig::validate(const TaskSetup& setup, const std::string& source,
-                                     const std::string& field) const {
-  if (name.empty()) throw Error(source, detail::sub(field, "name"), "must not be empty");
-  detail::resolveLink(setup.robot(), link, source, detail::sub(field, "link"));
-  detail::requireFiniteVec(p_link, source, detail::sub(field, "p_link"));
-  detail::requireFiniteVec(axis_link, source, detail::sub(field, "axis_link"));
-  detail::requireFiniteVec(p_B_target, source, detail::sub(field, "p_B_target"));
+void FieldOfViewTaskConfig::validate(const TaskSetup&, const std::string& source, const std::string& field) const {
   if (axis_link.norm() < 1e-9) throw Error(source, detail::sub(field, "axis_link"), "must not be zero");
   detail::requireFinite(safety_angle_rad, source, detail::sub(field, "safety_angle_rad"));
   detail::requireFinite(physical_angle_rad, source, detail::sub(field, "physical_angle_rad"));
@@ -20,49 +14,27 @@ void FieldOfViewTaskConfig::validate(const TaskSetup& setup, const std::string& 
   Thresholds::upperOnly(safety_angle_rad, physical_angle_rad, epsilon_rad).validate(source, field);
   if (safety_angle_rad - epsilon_rad <= 0.0)
     throw Error(source, detail::sub(field, "epsilon_rad"), "safety_angle_rad - epsilon_rad must be > 0");
-  detail::requireGain(gain_per_s, source, detail::sub(field, "gain_per_s"));
 }
 
-std::unique_ptr<Task> FieldOfViewTaskConfig::build(const TaskSetup& setup) const {
-  return std::make_unique<FieldOfViewTask>(*this, setup.robot());
-}
-
-// {type: field_of_view, name, link, offset (p_link), axis (axis_link), target (p_B_target),
-//  safety_angle_rad, physical_angle_rad, epsilon_rad, gain_per_s}
-void FieldOfViewTaskConfig::readYaml(detail::YamlReader& r, const TaskSetup&, std::string_view,
-                                     std::vector<FieldOfViewTaskConfig>& out) {
-  FieldOfViewTaskConfig c;
-  c.name = r.string("name", c.name);
-  c.link = r.string("link", c.link);
-  c.p_link = r.vec3("offset", c.p_link);
-  c.axis_link = r.vec3("axis", c.axis_link);
-  if (c.axis_link.norm() < 1e-9) r.fail("axis", "must be non-zero");
-  c.p_B_target = r.vec3("target", c.p_B_target);
-  c.safety_angle_rad = r.number("safety_angle_rad", c.safety_angle_rad);
-  c.physical_angle_rad = r.number("physical_angle_rad", c.physical_angle_rad);
-  c.epsilon_rad = r.number("epsilon_rad", c.epsilon_rad);
-  c.gain_per_s = detail::readGain(r, "gain_per_s", c.gain_per_s);
-  out.push_back(c);
+void FieldOfViewTaskConfig::readOwnYaml(detail::YamlReader& r, const TaskSetup&) {
+  if (axis_link.norm() < 1e-9) r.fail("axis", "must be non-zero");
 }
 
 FieldOfViewTask::FieldOfViewTask(const FieldOfViewTaskConfig& config, const RobotModel& model)
     : SetBasedTask(config.name, config.gain_per_s,
                    Thresholds::upperOnly(config.safety_angle_rad, config.physical_angle_rad, config.epsilon_rad)),
-      link_(detail::resolveLink(model, config.link, "FieldOfViewTask " + config.name, "link")),
-      p_link_(config.p_link),
+      point_(model, config.link, config.p_link, "FieldOfViewTask " + config.name),
       axis_link_(config.axis_link.normalized()),
       p_B_target_(config.p_B_target),
       a_B_(Eigen::Vector3d::UnitZ()),
       d_B_(Eigen::Vector3d::UnitZ()),
-      p_B_(Eigen::Vector3d::Zero()),
       J6_(Jacobian::Zero(6, model.dof())) {}
 
 void FieldOfViewTask::computeValue(const TaskContext& ctx, Eigen::Ref<Eigen::VectorXd> value) {
-  const Eigen::Isometry3d& X = ctx.kin.X_B_link(link_);
-  p_B_ = X * p_link_;
-  a_B_ = X.linear() * axis_link_;
+  const Eigen::Vector3d& p_B = point_.update(ctx.kin);
+  a_B_ = ctx.kin.X_B_link(point_.link()).linear() * axis_link_;
   const Eigen::Vector3d t = ctx.goal.desired.size() == 3 ? Eigen::Vector3d(ctx.goal.desired) : p_B_target_;
-  const Eigen::Vector3d v = t - p_B_;
+  const Eigen::Vector3d v = t - p_B;
   r_ = v.norm();
   if (r_ < 1e-12) {
     d_B_ = a_B_;
@@ -80,7 +52,7 @@ void FieldOfViewTask::computeJacobian(const TaskContext& ctx, Eigen::Ref<Eigen::
     J.setZero();
     return;
   }
-  ctx.kin.pointJacobian(link_, p_B_, J6_);
+  ctx.kin.pointJacobian(point_.link(), point_.p_B(), J6_);
   const Eigen::Vector3d axd = a_B_.cross(d_B_);
   const Eigen::Vector3d a_perp = a_B_ - d_B_ * d_B_.dot(a_B_);  // (I − d dᵀ) a
   J.row(0).noalias() = (-axd / s).transpose() * J6_.bottomRows<3>();

@@ -51,32 +51,18 @@ void JointLimitTaskConfig::validate(const TaskSetup& setup, const std::string& s
     throw Error(source, detail::sub(field, "safety_margin_rad"),
                 "must be finite and > 0, got " + detail::num(safety_margin_rad));
   limitThresholds(*this, model, j).validate(source, field);
-  detail::requireGain(gain_per_s, source, detail::sub(field, "gain_per_s"));
 }
 
-std::unique_ptr<Task> JointLimitTaskConfig::build(const TaskSetup& setup) const {
-  return std::make_unique<JointLimitTask>(*this, setup.robot());
-}
-
-// {type: joint_limit, joints: [names] | joint: name, name (one joint only), safety_margin_rad,
-//  epsilon_rad, gain_per_s, lower_rad, upper_rad}: one task per joint, named limit_<joint>.
-void JointLimitTaskConfig::readYaml(detail::YamlReader& r, const TaskSetup& setup, std::string_view,
-                                    std::vector<JointLimitTaskConfig>& out) {
-  const RobotModel& model = setup.robot();
+void JointLimitTaskConfig::expandYaml(detail::YamlReader& r, const TaskSetup& setup, std::string_view,
+                                      std::vector<JointLimitTaskConfig>& out) const {
   if (r.has("joints") == r.has("joint")) r.fail("joints", "give joints: [names] or joint: name");
   const auto joints = r.has("joints") ? r.strings("joints") : std::vector<std::string>{r.string("joint")};
   if (joints.empty()) r.fail("joints", "needs at least one joint name");
-  JointLimitTaskConfig c;
   if (r.has("name") && joints.size() != 1) r.fail("name", "a name needs a single joint (joint: name)");
-  c.name = r.string("name", c.name);
-  c.safety_margin_rad = r.number("safety_margin_rad", c.safety_margin_rad);
-  c.epsilon_rad = r.number("epsilon_rad", c.epsilon_rad);
-  c.lower_rad = r.number("lower_rad", c.lower_rad);
-  c.upper_rad = r.number("upper_rad", c.upper_rad);
-  c.gain_per_s = detail::readGain(r, "gain_per_s", c.gain_per_s);
+  const RobotModel& model = setup.robot();
   for (const auto& j : joints) {
     if (!model.findJoint(j)) r.fail(r.has("joints") ? "joints" : "joint", "no joint '" + j + "' on the chain");
-    JointLimitTaskConfig cj = c;
+    JointLimitTaskConfig cj = *this;
     cj.joint = j;
     if (cj.name.empty()) cj.name = "limit_" + j;
     out.push_back(cj);

@@ -7,8 +7,6 @@ namespace setik {
 void ManipulabilityTaskConfig::validate(const TaskSetup& setup, const std::string& source,
                                         const std::string& field) const {
   const RobotModel& model = setup.robot();
-  if (name.empty()) throw Error(source, detail::sub(field, "name"), "must not be empty");
-  detail::resolveLink(model, link, source, detail::sub(field, "link"));
   detail::requireFinite(physical_minimum, source, detail::sub(field, "physical_minimum"));
   detail::requireFinite(safety_minimum, source, detail::sub(field, "safety_minimum"));
   if (physical_minimum < 0.0)
@@ -27,31 +25,17 @@ void ManipulabilityTaskConfig::validate(const TaskSetup& setup, const std::strin
     throw Error(source, detail::sub(field, "position_only"),
                 "w = sqrt(det(J Jᵀ)) needs at least " + std::to_string(rows) + " joints, the chain has " +
                     std::to_string(model.dof()));
-  detail::requireGain(gain_per_s, source, detail::sub(field, "gain_per_s"));
 }
 
 std::unique_ptr<Task> ManipulabilityTaskConfig::build(const TaskSetup& setup) const {
   return std::make_unique<ManipulabilityTask>(*this, setup.model);
 }
 
-// {type: manipulability, name, link, position_only, safety_minimum, physical_minimum, epsilon,
-//  gradient: analytic | finite_difference, fd_step_rad, gain_per_s}
-void ManipulabilityTaskConfig::readYaml(detail::YamlReader& r, const TaskSetup&, std::string_view,
-                                        std::vector<ManipulabilityTaskConfig>& out) {
-  ManipulabilityTaskConfig c;
-  c.name = r.string("name", c.name);
-  c.link = r.string("link", c.link);
-  c.position_only = r.boolean("position_only", c.position_only);
-  c.safety_minimum = r.number("safety_minimum", c.safety_minimum);
-  c.physical_minimum = r.number("physical_minimum", c.physical_minimum);
-  c.epsilon = r.number("epsilon", c.epsilon);
-  const std::string g = r.string("gradient", c.gradient == GradientMethod::Analytic ? "analytic" : "finite_difference");
-  if (g == "analytic") c.gradient = GradientMethod::Analytic;
-  else if (g == "finite_difference") c.gradient = GradientMethod::FiniteDifference;
+void ManipulabilityTaskConfig::readOwnYaml(detail::YamlReader& r, const TaskSetup&) {
+  const std::string g = r.string("gradient", gradient == GradientMethod::Analytic ? "analytic" : "finite_difference");
+  if (g == "analytic") gradient = GradientMethod::Analytic;
+  else if (g == "finite_difference") gradient = GradientMethod::FiniteDifference;
   else r.fail("gradient", "unknown gradient '" + g + "' (analytic, finite_difference)");
-  c.fd_step_rad = r.number("fd_step_rad", c.fd_step_rad);
-  c.gain_per_s = detail::readGain(r, "gain_per_s", c.gain_per_s);
-  out.push_back(c);
 }
 
 double manipulability(const Eigen::Ref<const Eigen::MatrixXd>& J) {

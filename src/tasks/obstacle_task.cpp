@@ -53,7 +53,6 @@ void ObstacleTaskConfig::validate(const TaskSetup& setup, const std::string& sou
     throw Error(source, detail::sub(field, "physical_distance_m"),
                 "must be >= 0, got " + detail::num(physical_distance_m));
   Thresholds::lowerOnly(physical_distance_m, safety_distance_m, epsilon_m).validate(source, field);
-  detail::requireGain(gain_per_s, source, detail::sub(field, "gain_per_s"));
   auto positive = [&](double v, const char* member) {
     if (!std::isfinite(v) || v <= 0.0)
       throw Error(source, detail::sub(field, member), "must be finite and > 0, got " + detail::num(v));
@@ -68,27 +67,12 @@ std::unique_ptr<Task> ObstacleTaskConfig::build(const TaskSetup& setup) const {
   return std::make_unique<ObstacleTask>(*this, setup.robot(), setup.control_points);
 }
 
-// {type: obstacle, control_points: [names] (default: all), points: k (default 1) or rank: r,
-//  safety_distance_m, physical_distance_m, epsilon_m, gain_per_s, ...}: per control point one
-//  task of each rank 0 … k−1 (or of rank r alone), named obstacle_<control point> for rank 0
-//  and obstacle_<control point>_<rank> above.
-void ObstacleTaskConfig::readYaml(detail::YamlReader& r, const TaskSetup& setup, std::string_view,
-                                  std::vector<ObstacleTaskConfig>& out) {
+void ObstacleTaskConfig::expandYaml(detail::YamlReader& r, const TaskSetup& setup, std::string_view,
+                                    std::vector<ObstacleTaskConfig>& out) const {
   std::vector<std::string> names;
   if (r.has("control_points")) names = r.strings("control_points");
   else
     for (const auto& p : setup.control_points) names.push_back(p.name);
-  ObstacleTaskConfig c;
-  c.safety_distance_m = r.number("safety_distance_m", c.safety_distance_m);
-  c.physical_distance_m = r.number("physical_distance_m", c.physical_distance_m);
-  c.epsilon_m = r.number("epsilon_m", c.epsilon_m);
-  c.gain_per_s = detail::readGain(r, "gain_per_s", c.gain_per_s);
-  c.estimate_rate = r.boolean("estimate_rate", c.estimate_rate);
-  c.rate_filter_s = r.number("rate_filter_s", c.rate_filter_s);
-  c.max_approach_mps = r.number("max_approach_mps", c.max_approach_mps);
-  c.max_approach_near_mps = r.number("max_approach_near_mps", c.max_approach_near_mps);
-  c.near_distance_m = r.number("near_distance_m", c.near_distance_m);
-  c.predict_approach = r.boolean("predict_approach", c.predict_approach);
   int first_rank = 0, ranks = 1;  // the ranks first_rank … first_rank + ranks − 1
   if (r.has("points") && r.has("rank"))
     r.fail("rank", "cannot be given with 'points' (points: k gives the ranks 0 … k-1; rank: r one task of rank r)");
@@ -106,7 +90,7 @@ void ObstacleTaskConfig::readYaml(detail::YamlReader& r, const TaskSetup& setup,
                      [&](const ControlPoint& p) { return p.name == n; }))
       r.fail("control_points", "no control point '" + n + "'");
     for (int k = first_rank; k < first_rank + ranks; ++k) {
-      ObstacleTaskConfig cn = c;
+      ObstacleTaskConfig cn = *this;
       cn.control_point = n;
       cn.rank = k;
       cn.name = defaultObstacleTaskName(n, k);
@@ -126,11 +110,11 @@ ObstacleTask::ObstacleTask(const ObstacleTaskConfig& config, const RobotModel& m
       cp_index_(config.resolveControlPoint(points)),
       rank_(config.rank),
       slot_(obstacleSlot(cp_index_, rank_, static_cast<int>(points.size()))),
-      cp_(points[static_cast<std::size_t>(cp_index_)]),
+      radius_m_(points[static_cast<std::size_t>(cp_index_)].radius_m),
+      point_(model, points[static_cast<std::size_t>(cp_index_)].link_index,
+             points[static_cast<std::size_t>(cp_index_)].p_link),
       rate_cfg_(config),
-      p_B_(Eigen::Vector3d::Zero()),
-      d_B_(Eigen::Vector3d::Zero()),
-      Jp_(Eigen::Matrix3Xd::Zero(3, model.dof())) {}
+      d_B_(Eigen::Vector3d::Zero()) {}
 
 bool ObstacleTask::available(const TaskContext& ctx) const {
   if (slot_ < 0 || slot_ >= static_cast<int>(ctx.obstacles.size())) return false;
@@ -144,7 +128,7 @@ void ObstacleTask::reset() {
 }
 
 void ObstacleTask::computeValue(const TaskContext& ctx, Eigen::Ref<Eigen::VectorXd> value) {
-  p_B_ = ctx.kin.X_B_link(cp_.link_index) * cp_.p_link;
+  const Eigen::Vector3d& p_B = point_.update(ctx.kin);
   if (!available(ctx)) {
     d_B_.setZero();
     value[0] = std::numeric_limits<double>::infinity();
@@ -152,7 +136,7 @@ void ObstacleTask::computeValue(const TaskContext& ctx, Eigen::Ref<Eigen::Vector
     return;
   }
   const ObstacleInput& o = ctx.obstacles[static_cast<std::size_t>(slot_)];
-  d_B_ = o.p_B_obstacle - p_B_;
+  d_B_ = o.p_B_obstacle - p_B;
   const double d = d_B_.norm();
   if (rate_cfg_.estimate_rate) {
     if (!has_prev_) {
@@ -161,7 +145,7 @@ void ObstacleTask::computeValue(const TaskContext& ctx, Eigen::Ref<Eigen::Vector
       const double dt = o.stamp_s - prev_stamp_s_;
       if (dt > 0.0 && dt < 1.0) {
         const double v_max = d < rate_cfg_.near_distance_m ? rate_cfg_.max_approach_near_mps : rate_cfg_.max_approach_mps;
-        const double raw = std::clamp((d - (prev_O_ - p_B_).norm()) / dt, -v_max, v_max);
+        const double raw = std::clamp((d - (prev_O_ - p_B).norm()) / dt, -v_max, v_max);
         rate_ += dt / (rate_cfg_.rate_filter_s + dt) * (raw - rate_);
       } else {
         rate_ = 0.0;  // stamps out of order or a long gap: start again
@@ -175,7 +159,7 @@ void ObstacleTask::computeValue(const TaskContext& ctx, Eigen::Ref<Eigen::Vector
   }
   approach_rate_ = std::min(0.0, rate_);
   const double age = std::max(0.0, ctx.time_s - o.stamp_s);
-  const double clearance = d - cp_.radius_m;  // surface clearance of the point's ball (0: a bare point)
+  const double clearance = d - radius_m_;  // surface clearance of the point's ball (0: a bare point)
   value[0] = rate_cfg_.predict_approach ? std::max(std::min(0.0, clearance), clearance + approach_rate_ * age) : clearance;
 }
 
@@ -185,8 +169,7 @@ void ObstacleTask::computeJacobian(const TaskContext& ctx, Eigen::Ref<Eigen::Mat
     J.setZero();
     return;
   }
-  ctx.kin.positionJacobian(cp_.link_index, p_B_, Jp_);
-  J.row(0).noalias() = (-d_B_ / dist).transpose() * Jp_;
+  J.row(0).noalias() = (-d_B_ / dist).transpose() * point_.positionJacobian(ctx.kin);
 }
 
 }  // namespace setik

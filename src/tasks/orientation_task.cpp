@@ -4,29 +4,6 @@
 
 namespace setik {
 
-void OrientationTaskConfig::validate(const TaskSetup& setup, const std::string& source,
-                                     const std::string& field) const {
-  if (name.empty()) throw Error(source, detail::sub(field, "name"), "must not be empty");
-  detail::resolveLink(setup.robot(), link, source, detail::sub(field, "link"));
-  if (!R_B_desired.coeffs().allFinite() || R_B_desired.norm() < 1e-9)
-    throw Error(source, detail::sub(field, "R_B_desired"), "must be a finite, non-zero quaternion");
-  detail::requireGain(gain_per_s, source, detail::sub(field, "gain_per_s"));
-}
-
-std::unique_ptr<Task> OrientationTaskConfig::build(const TaskSetup& setup) const {
-  return std::make_unique<OrientationTask>(*this, setup.robot());
-}
-
-void OrientationTaskConfig::readYaml(detail::YamlReader& r, const TaskSetup&, std::string_view,
-                                     std::vector<OrientationTaskConfig>& out) {
-  OrientationTaskConfig c;
-  c.name = r.string("name", c.name);
-  c.link = r.string("link", c.link);
-  if (auto R = r.orientation()) c.R_B_desired = *R;
-  c.gain_per_s = detail::readGain(r, "gain_per_s", c.gain_per_s);
-  out.push_back(c);
-}
-
 Eigen::Vector3d orientationError(const Eigen::Quaterniond& q_desired, const Eigen::Quaterniond& q_current) {
   Eigen::Quaterniond e = q_desired.normalized() * q_current.normalized().conjugate();
   if (e.w() < 0.0) e.coeffs() = -e.coeffs();

@@ -6,30 +6,17 @@ namespace setik {
 
 void PostureTaskConfig::validate(const TaskSetup& setup, const std::string& source,
                                  const std::string& field) const {
-  const RobotModel& model = setup.robot();
-  if (name.empty()) throw Error(source, detail::sub(field, "name"), "must not be empty");
-  if (q_desired.size() != 0 && q_desired.size() != model.dof())
+  const int dof = setup.robot().dof();
+  if (q_desired.size() != 0 && q_desired.size() != dof)
     throw Error(source, detail::sub(field, "q_desired"),
-                "has " + std::to_string(q_desired.size()) + " values, the chain has " +
-                    std::to_string(model.dof()) + " joints");
-  detail::requireFiniteVec(q_desired, source, detail::sub(field, "q_desired"));
-  detail::requireGain(gain_per_s, source, detail::sub(field, "gain_per_s"));
+                "has " + std::to_string(q_desired.size()) + " values, the chain has " + std::to_string(dof) +
+                    " joints");
 }
 
-std::unique_ptr<Task> PostureTaskConfig::build(const TaskSetup& setup) const {
-  return std::make_unique<PostureTask>(*this, setup.robot());
-}
-
-void PostureTaskConfig::readYaml(detail::YamlReader& r, const TaskSetup& setup, std::string_view,
-                                 std::vector<PostureTaskConfig>& out) {
-  PostureTaskConfig c;
-  c.name = r.string("name", c.name);
-  if (r.has("q")) {
-    const auto q = r.numbers("q", setup.robot().dof());
-    c.q_desired = Eigen::Map<const Eigen::VectorXd>(q.data(), setup.robot().dof());
-  }
-  c.gain_per_s = detail::readGain(r, "gain_per_s", c.gain_per_s);
-  out.push_back(c);
+void PostureTaskConfig::readOwnYaml(detail::YamlReader& r, const TaskSetup& setup) {
+  if (!r.has("q")) return;
+  const auto q = r.numbers("q", setup.robot().dof());
+  q_desired = Eigen::Map<const Eigen::VectorXd>(q.data(), setup.robot().dof());
 }
 
 PostureTask::PostureTask(const PostureTaskConfig& config, const RobotModel& model)

@@ -1,6 +1,7 @@
 #include "setik/tasks/task_registry.hpp"
 
 #include "setik/tasks/task_yaml.hpp"
+#include "task_util.hpp"
 
 namespace setik {
 
@@ -32,7 +33,7 @@ bool readAny(std::variant<Config...>*, detail::YamlReader& r, const TaskSetup& s
     using C = std::remove_pointer_t<decltype(tag)>;
     if (!matches<C>(type)) return false;
     std::vector<C> read;
-    C::readYaml(r, setup, type, read);
+    detail::readTaskEntry(r, setup, type, read);
     out.insert(out.end(), read.begin(), read.end());
     return true;
   };
@@ -59,7 +60,12 @@ std::string taskName(const TaskConfig& task, const TaskSetup& setup) {
 
 void validateTask(const TaskConfig& task, const TaskSetup& setup, const std::string& source,
                   const std::string& field) {
-  std::visit([&](const auto& c) { c.validate(setup, source, field); }, task);
+  std::visit(
+      [&](const auto& c) {
+        detail::validateFields(c, setup, source, field);
+        if constexpr (requires { c.validate(setup, source, field); }) c.validate(setup, source, field);
+      },
+      task);
 }
 
 std::unique_ptr<Task> makeTask(const TaskConfig& task, const TaskSetup& setup) {

@@ -1,6 +1,7 @@
 #include "setik/tasks/thresholds.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <sstream>
 
 #include "setik/error.hpp"
@@ -8,12 +9,9 @@
 namespace setik {
 
 const char* toString(ZoneSide side) {
-  switch (side) {
-    case ZoneSide::None: return "none";
-    case ZoneSide::Lower: return "lower";
-    case ZoneSide::Upper: return "upper";
-  }
-  return "?";
+  static constexpr const char* kNames[] = {"none", "lower", "upper"};  // in ZoneSide's order
+  const auto i = static_cast<std::size_t>(side);
+  return i < std::size(kNames) ? kNames[i] : "?";
 }
 
 ZoneSide Thresholds::zone(double sigma) const {
@@ -53,30 +51,16 @@ void Thresholds::validate(const std::string& source, const std::string& field) c
 }
 
 Thresholds Thresholds::lowerOnly(double physical, double safety, double epsilon) {
-  Thresholds t;
-  t.physical_lower = physical;
-  t.safety_lower = safety;
-  t.epsilon = epsilon;
-  return t;
+  return {physical, safety, kInf, kInf, epsilon};
 }
 
 Thresholds Thresholds::upperOnly(double safety, double physical, double epsilon) {
-  Thresholds t;
-  t.safety_upper = safety;
-  t.physical_upper = physical;
-  t.epsilon = epsilon;
-  return t;
+  return {-kInf, -kInf, safety, physical, epsilon};
 }
 
 Thresholds Thresholds::twoSided(double physical_lower, double safety_lower, double safety_upper,
                                 double physical_upper, double epsilon) {
-  Thresholds t;
-  t.physical_lower = physical_lower;
-  t.safety_lower = safety_lower;
-  t.safety_upper = safety_upper;
-  t.physical_upper = physical_upper;
-  t.epsilon = epsilon;
-  return t;
+  return {physical_lower, safety_lower, safety_upper, physical_upper, epsilon};
 }
 
 }  // namespace setik

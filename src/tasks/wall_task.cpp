@@ -4,37 +4,20 @@
 
 namespace setik {
 
-void WallTaskConfig::validate(const TaskSetup& setup, const std::string& source,
-                              const std::string& field) const {
-  if (name.empty()) throw Error(source, detail::sub(field, "name"), "must not be empty");
-  detail::resolveLink(setup.robot(), link, source, detail::sub(field, "link"));
-  detail::requireFiniteVec(p_link, source, detail::sub(field, "p_link"));
-  detail::requireFiniteVec(normal_B, source, detail::sub(field, "normal_B"));
-  detail::requireFiniteVec(point_B, source, detail::sub(field, "point_B"));
+void WallTaskConfig::validate(const TaskSetup&, const std::string& source, const std::string& field) const {
   if (normal_B.norm() < 1e-9) throw Error(source, detail::sub(field, "normal_B"), "must not be zero");
   detail::requireFinite(physical_distance_m, source, detail::sub(field, "physical_distance_m"));
   detail::requireFinite(safety_distance_m, source, detail::sub(field, "safety_distance_m"));
   Thresholds::lowerOnly(physical_distance_m, safety_distance_m, epsilon_m).validate(source, field);
-  detail::requireGain(gain_per_s, source, detail::sub(field, "gain_per_s"));
-}
-
-std::unique_ptr<Task> WallTaskConfig::build(const TaskSetup& setup) const {
-  return std::make_unique<WallTask>(*this, setup.robot());
 }
 
 // {type: wall, name, point, normal (into the allowed side), link, offset (p_link),
 //  safety_distance_m, physical_distance_m, epsilon_m, gain_per_s}: one wall;
 // {type: walls_box, min, max, link, offset, the same distances and gain}: the six walls of an
 // axis-aligned box, named wall_x_min, wall_x_max, ..., wall_z_max.
-void WallTaskConfig::readYaml(detail::YamlReader& r, const TaskSetup&, std::string_view type,
-                              std::vector<WallTaskConfig>& out) {
-  WallTaskConfig c;
-  c.link = r.string("link", c.link);
-  c.p_link = r.vec3("offset", c.p_link);
-  c.safety_distance_m = r.number("safety_distance_m", c.safety_distance_m);
-  c.physical_distance_m = r.number("physical_distance_m", c.physical_distance_m);
-  c.epsilon_m = r.number("epsilon_m", c.epsilon_m);
-  c.gain_per_s = detail::readGain(r, "gain_per_s", c.gain_per_s);
+void WallTaskConfig::expandYaml(detail::YamlReader& r, const TaskSetup&, std::string_view type,
+                                std::vector<WallTaskConfig>& out) const {
+  WallTaskConfig c = *this;
   if (type == "walls_box") {
     const Eigen::Vector3d lo = r.vec3("min"), hi = r.vec3("max");
     if ((hi.array() <= lo.array()).any()) r.fail("max", "must be greater than min in x, y and z");
@@ -63,21 +46,16 @@ void WallTaskConfig::readYaml(detail::YamlReader& r, const TaskSetup&, std::stri
 WallTask::WallTask(const WallTaskConfig& config, const RobotModel& model)
     : SetBasedTask(config.name, config.gain_per_s,
                    Thresholds::lowerOnly(config.physical_distance_m, config.safety_distance_m, config.epsilon_m)),
-      link_(detail::resolveLink(model, config.link, "WallTask " + config.name, "link")),
-      p_link_(config.p_link),
+      point_(model, config.link, config.p_link, "WallTask " + config.name),
       n_B_(config.normal_B.normalized()),
-      c_B_(config.point_B),
-      p_B_(Eigen::Vector3d::Zero()),
-      Jp_(Eigen::Matrix3Xd::Zero(3, model.dof())) {}
+      c_B_(config.point_B) {}
 
 void WallTask::computeValue(const TaskContext& ctx, Eigen::Ref<Eigen::VectorXd> value) {
-  p_B_ = ctx.kin.X_B_link(link_) * p_link_;
-  value[0] = n_B_.dot(p_B_ - c_B_);
+  value[0] = n_B_.dot(point_.update(ctx.kin) - c_B_);
 }
 
 void WallTask::computeJacobian(const TaskContext& ctx, Eigen::Ref<Eigen::MatrixXd> J) {
-  ctx.kin.positionJacobian(link_, p_B_, Jp_);
-  J.row(0).noalias() = n_B_.transpose() * Jp_;
+  J.row(0).noalias() = n_B_.transpose() * point_.positionJacobian(ctx.kin);
 }
 
 }  // namespace setik

@@ -113,7 +113,8 @@ class Fields {
     names_.emplace_back(name);
     return *this;
   }
-  // Every field of T's field list (setik/fields.hpp), each by its type; `finish()` follows.
+  // Every field of T's field list (setik/fields.hpp), each by its type, its doc naming the
+  // default and a YAML key that differs; `finish()` follows.
   Fields& all() requires HasFields<T> {
     const T defaults{};
     forEachField<T>([this, &defaults](const auto& f) {
@@ -121,7 +122,9 @@ class Fields {
       // The doc with the default value (pybind11 copies both texts); a field list's keys are
       // string literals, so their views are NUL-terminated.
       const std::string value = fieldText(defaults.*(f.member));
-      const std::string doc = std::string(f.doc) + (value.empty() ? "" : " (default " + value + ")");
+      const bool yaml_differs = f.yamlKey() != f.key && f.yamlKey() != kNotInYaml;
+      const std::string doc = std::string(f.doc) + (value.empty() ? "" : " (default " + value + ")") +
+                              (yaml_differs ? " (YAML `" + std::string(f.yamlKey()) + "`)" : "");
       if constexpr (std::is_same_v<M, Eigen::Vector3d>) vec3(f.key.data(), f.member, doc.c_str());
       else if constexpr (std::is_same_v<M, Eigen::VectorXd>) vecX(f.key.data(), f.member, doc.c_str());
       else if constexpr (std::is_same_v<M, Eigen::Quaterniond>) quat(f.key.data(), f.member, doc.c_str());

@@ -2,6 +2,9 @@
 // SolverConfig — options of the set-based task-priority solver.
 #include <string>
 #include <string_view>
+#include <tuple>
+
+#include "setik/fields.hpp"
 
 namespace setik {
 
@@ -85,6 +88,54 @@ struct SolverConfig {
   // ≥ −tol (lower side) [units of σ per s]. "= 0 is allowed" (docs/design.md §2).
   double validity_tolerance = 1e-12;
   void validate(const std::string& source, const std::string& field) const;
+
+  // YAML: these keys stand in the `controller:` mapping itself (config_yaml.hpp); the choices
+  // are read by their names there, the fields without a YAML key are set in code only.
+  static constexpr auto fields() {
+    using C = SolverConfig;
+    return std::tuple{
+        ownYaml(Field{"composition", &C::composition,
+                      "how the levels are composed: NullSpace (NSB, the paper's) or Recursive (YAML: nsb, "
+                      "null_space or recursive)"}),
+        ownYaml(Field{"activation", &C::activation,
+                      "how the inserted zone tasks are chosen: Bounded (warm-started active set, at most 2k+1 "
+                      "solves) or Exhaustive (2^k combinations; YAML: bounded or exhaustive)"}
+                    .inYaml("solver")),
+        Field{"damping", &C::damping, "Baerlocher damping per level (false: λ = 0, plain pseudo-inverses)"},
+        ownYaml(Field{"rank_tolerance", &C::rank_tolerance,
+                      "relative tolerance of row independence in the projectors and of the damped inverse, "
+                      "in (0, 1e-2)"}
+                    .inYaml(kNotInYaml)),
+        ownYaml(Field{"max_joint_velocity_norm_rad_s", &C::max_joint_velocity_norm_rad_s,
+                      "‖q̇‖_max of the damping [rad/s], >= 0; 0 = the norm of the velocity limits"}
+                    .inYaml(kNotInYaml)),
+        ownYaml(Field{"exhaustive_max_zone_tasks", &C::exhaustive_max_zone_tasks,
+                      "above this many zone tasks Exhaustive falls back to Bounded, in [0, 24]"}
+                    .inYaml(kNotInYaml)),
+        ownYaml(Field{"warm_start", &C::warm_start, "Bounded starts from the previous cycle's inserted set"}
+                    .inYaml(kNotInYaml)),
+        ownYaml(Field{"limits", &C::limits,
+                      "how the joint box is met: Sns (saturation in the null space, level by level) or "
+                      "UniformScaling (one scale of the whole command, for comparison; YAML: sns or "
+                      "uniform_scaling)"}),
+        Field{"control_period_s", &C::control_period_s,
+              "Δt of the position-limit box (q_max − q)/Δt [s], in (0, 1]"},
+        Field{"min_inserted_s", &C::min_inserted_s,
+              "an inserted task stays inserted at least this long while in its zone [s], >= 0; 0 = off"},
+        Field{"removal_margin_fraction", &C::removal_margin_fraction,
+              "an inserted task leaves only when the rest of the command moves it back at >= this fraction "
+              "of K·ε, in [0, 1]; 0 = the plain rule"},
+        Field{"removal_release_s", &C::removal_release_s,
+              "... or when moved back at any rate in every cycle for this long [s], >= 0; 0 = after one cycle"},
+        Field{"stall_time_s", &C::stall_time_s,
+              "an equality task starved this long is reported stalled [s], >= 0; 0 = no stall detection"},
+        Field{"stall_min_error", &C::stall_min_error, "the smallest task error that counts for a stall [σ units], >= 0"},
+        Field{"stall_progress_fraction", &C::stall_progress_fraction,
+              "starved: (J q̇)·r below this fraction of ‖r‖², in [0, 1)"},
+        ownYaml(Field{"validity_tolerance", &C::validity_tolerance,
+                      "tolerance of the validity rule [σ units/s], >= 0"}
+                    .inYaml(kNotInYaml))};
+  }
 };
 
 }  // namespace setik

@@ -21,32 +21,36 @@
 // angular velocity along u, v [rad/s], normally zero.
 // YAML: {type: axis_alignment, name, link, axis: [x, y, z] (axis_link, link frame),
 //        direction: [x, y, z] (direction_B, base frame), gain_per_s}.
-#include <Eigen/Core>
-#include <array>
-#include <string>
-#include <string_view>
-#include <vector>
-
-#include "setik/tasks/task.hpp"
-#include "setik/tasks/task_setup.hpp"
+#include "setik/tasks/task_config_base.hpp"
 
 namespace setik {
 
-struct AxisAlignmentTaskConfig {
+class AxisAlignmentTask;
+
+struct AxisAlignmentTaskConfig : TaskConfigBase<AxisAlignmentTaskConfig, AxisAlignmentTask, 2> {
   static constexpr std::string_view kType = "axis_alignment";
-  static constexpr std::array<std::string_view, 0> kYamlAliases{};
+  static constexpr std::string_view kSummary =
+      "Axis alignment, equality task (2 rows): a body axis of a link points along a direction of the base frame, "
+      "the rotation about it left free. Goal: the direction x, y, z (base frame; a zero vector keeps the last).";
 
   std::string name = "ee_axis";
-  std::string link;                                          // empty = tip
-  Eigen::Vector3d axis_link = Eigen::Vector3d::UnitZ();      // body axis in the link frame (normalised)
-  Eigen::Vector3d direction_B = Eigen::Vector3d::UnitZ();    // default goal, base frame (normalised)
-  double gain_per_s = 1.0;                                   // K [1/s]
-  int rows(const TaskSetup&) const { return 2; }
-  std::string taskName(const TaskSetup&) const { return name; }
+  std::string link;
+  Eigen::Vector3d axis_link = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d direction_B = Eigen::Vector3d::UnitZ();
+  double gain_per_s = 1.0;
+
   void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
-  std::unique_ptr<Task> build(const TaskSetup& setup) const;
-  static void readYaml(detail::YamlReader& r, const TaskSetup& setup, std::string_view type,
-                       std::vector<AxisAlignmentTaskConfig>& out);
+  void readOwnYaml(detail::YamlReader& r, const TaskSetup& setup);  // axis, direction: not zero
+  static constexpr auto fields() {
+    using C = AxisAlignmentTaskConfig;
+    return std::tuple{
+        nameField(&C::name), linkField(&C::link),
+        Field{"axis_link", &C::axis_link, "the body axis a in the link frame, not zero (normalised)"}.inYaml("axis"),
+        Field{"direction_B", &C::direction_B,
+              "default goal: the direction d the axis is to point along [base frame], not zero (normalised)"}
+            .inYaml("direction"),
+        gainField(&C::gain_per_s)};
+  }
 };
 
 class AxisAlignmentTask : public Task {

@@ -3,32 +3,29 @@
 //   J = J_rot(E) (3×n, base frame); the error is the angle-axis vector of R_d R_Eᵀ (base frame),
 //   computed from the quaternion q_d q_E⁻¹ taken with non-negative w (shortest rotation).
 //   σ (value) is the angle-axis vector of R_E itself (3); goal.desired = quaternion (w,x,y,z).
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-#include <array>
-#include <string>
-#include <string_view>
-#include <vector>
-
-#include "setik/tasks/task.hpp"
-#include "setik/tasks/task_setup.hpp"
+#include "setik/tasks/task_config_base.hpp"
 
 namespace setik {
 
-struct OrientationTaskConfig {
+class OrientationTask;
+
+struct OrientationTaskConfig : TaskConfigBase<OrientationTaskConfig, OrientationTask, 3> {
   static constexpr std::string_view kType = "orientation";
-  static constexpr std::array<std::string_view, 0> kYamlAliases{};
+  static constexpr std::string_view kSummary =
+      "Orientation of a link frame, equality task (3 rows): the error is the angle-axis vector of R_d R_Eᵀ. "
+      "Goal: a quaternion w, x, y, z.";
 
   std::string name = "ee_orientation";
-  std::string link;                                                  // empty = tip
-  Eigen::Quaterniond R_B_desired = Eigen::Quaterniond::Identity();   // default goal
-  double gain_per_s = 1.0;                                           // K [1/s]
-  int rows(const TaskSetup&) const { return 3; }
-  std::string taskName(const TaskSetup&) const { return name; }
-  void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
-  std::unique_ptr<Task> build(const TaskSetup& setup) const;
-  static void readYaml(detail::YamlReader& r, const TaskSetup& setup, std::string_view type,
-                       std::vector<OrientationTaskConfig>& out);
+  std::string link;
+  Eigen::Quaterniond R_B_desired = Eigen::Quaterniond::Identity();
+  double gain_per_s = 1.0;
+
+  static constexpr auto fields() {
+    using C = OrientationTaskConfig;
+    return std::tuple{nameField(&C::name), linkField(&C::link),
+                      Field{"R_B_desired", &C::R_B_desired, task_doc::kOrientationGoal}.inYaml("rotation"),
+                      gainField(&C::gain_per_s)};
+  }
 };
 
 // Angle-axis error vector e with exp([e]×) R_E = R_d, |e| ≤ π (base frame).

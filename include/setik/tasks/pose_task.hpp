@@ -2,35 +2,37 @@
 // End-effector configuration (pose) task, equality-based: position and orientation stacked.
 //   rows 0..2: σ = p_B_E, J_pos(E); rows 3..5: orientation as in OrientationTask.
 //   goal.desired = (x, y, z [m], w, qx, qy, qz) (7); goal.velocity = (v [m/s], ω [rad/s]) (6).
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-#include <array>
-#include <string>
-#include <string_view>
-#include <vector>
-
-#include "setik/tasks/task.hpp"
-#include "setik/tasks/task_setup.hpp"
+#include "setik/tasks/link_point.hpp"
+#include "setik/tasks/task_config_base.hpp"
 
 namespace setik {
 
-struct PoseTaskConfig {
+class PoseTask;
+
+struct PoseTaskConfig : TaskConfigBase<PoseTaskConfig, PoseTask, 6> {
   static constexpr std::string_view kType = "pose";
-  static constexpr std::array<std::string_view, 0> kYamlAliases{};
+  static constexpr std::string_view kSummary =
+      "Position and orientation stacked, equality task (6 rows). Goal: x, y, z [m], w, qx, qy, qz.";
 
   std::string name = "ee_pose";
-  std::string link;                                                 // empty = tip
-  Eigen::Vector3d p_link = Eigen::Vector3d::Zero();                 // frame origin offset [m]
-  Eigen::Vector3d p_B_desired = Eigen::Vector3d::Zero();            // [m]
+  std::string link;
+  Eigen::Vector3d p_link = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_B_desired = Eigen::Vector3d::Zero();
   Eigen::Quaterniond R_B_desired = Eigen::Quaterniond::Identity();
-  double gain_per_s = 1.0;              // K of the position rows [1/s]
-  double orientation_gain_per_s = 1.0;  // K of the orientation rows [1/s]
-  int rows(const TaskSetup&) const { return 6; }
-  std::string taskName(const TaskSetup&) const { return name; }
-  void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
-  std::unique_ptr<Task> build(const TaskSetup& setup) const;
-  static void readYaml(detail::YamlReader& r, const TaskSetup& setup, std::string_view type,
-                       std::vector<PoseTaskConfig>& out);
+  double gain_per_s = 1.0;
+  double orientation_gain_per_s = 1.0;
+
+  static constexpr auto fields() {
+    using C = PoseTaskConfig;
+    return std::tuple{
+        nameField(&C::name), linkField(&C::link),
+        Field{"p_link", &C::p_link, "origin of the task's frame in the link frame [m] (its axes: the link's)"}
+            .inYaml("offset"),
+        Field{"p_B_desired", &C::p_B_desired, "default position goal [m, base frame]"}.inYaml("target"),
+        Field{"R_B_desired", &C::R_B_desired, task_doc::kOrientationGoal}.inYaml("rotation"),
+        Field{"gain_per_s", &C::gain_per_s, "K of the position rows [1/s], > 0"},
+        Field{"orientation_gain_per_s", &C::orientation_gain_per_s, "K of the orientation rows [1/s], > 0"}};
+  }
 };
 
 class PoseTask : public Task {
@@ -45,8 +47,8 @@ class PoseTask : public Task {
                     Eigen::Ref<Eigen::VectorXd> error) const override;
 
  private:
-  int link_;
-  Eigen::Vector3d p_link_, p_B_desired_;
+  LinkPoint point_;
+  Eigen::Vector3d p_B_desired_;
   Eigen::Quaterniond q_desired_;
   double orientation_gain_;
   Jacobian J6_;

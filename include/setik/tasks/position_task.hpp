@@ -8,38 +8,44 @@
 // that carries its own velocity (goal.velocity ≠ 0: twists, jogs) is tracked as is.
 // YAML: {type: position, name, link, offset: [x, y, z] (p_link), target: [x, y, z] (p_B_desired),
 //        gain_per_s, goal_max_speed_mps, goal_max_accel_mps2}.
-#include <Eigen/Core>
-#include <array>
-#include <string>
-#include <string_view>
-#include <vector>
-
 #include "setik/tasks/goal_shaper.hpp"
-#include "setik/tasks/task.hpp"
-#include "setik/tasks/task_setup.hpp"
+#include "setik/tasks/link_point.hpp"
+#include "setik/tasks/task_config_base.hpp"
 
 namespace setik {
 
-struct PositionTaskConfig {
-  static constexpr std::string_view kType = "position";
-  static constexpr std::array<std::string_view, 0> kYamlAliases{};
+class PositionTask;
 
+struct PositionTaskConfig : TaskConfigBase<PositionTaskConfig, PositionTask, 3> {
+  static constexpr std::string_view kType = "position";
+  static constexpr std::string_view kSummary =
+      "Position of a link point, equality task (3 rows): σ = p_B [m, base frame]. Goal: x, y, z [m, base frame].";
+
+  // The fields' meanings are in fields().
   std::string name = "ee_position";
-  std::string link;                                       // chain link; empty = tip
-  Eigen::Vector3d p_link = Eigen::Vector3d::Zero();       // point in that link's frame [m]
-  Eigen::Vector3d p_B_desired = Eigen::Vector3d::Zero();  // default goal [m, base frame]
-  double gain_per_s = 1.0;                                // K [1/s]
-  // Goal shaping (0 = off: the goal is tracked as given). Default: the Jaco² datasheet's
-  // maximum linear arm speed, 0.2 m/s, reached in 0.4 s.
+  std::string link;
+  Eigen::Vector3d p_link = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_B_desired = Eigen::Vector3d::Zero();
+  double gain_per_s = 1.0;
+  // Goal shaping default: the Jaco² datasheet's maximum linear arm speed, 0.2 m/s, reached in 0.4 s.
   double goal_max_speed_mps = 0.2;
   double goal_max_accel_mps2 = 0.5;
 
-  int rows(const TaskSetup&) const { return 3; }
-  std::string taskName(const TaskSetup&) const { return name; }
   void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
-  std::unique_ptr<Task> build(const TaskSetup& setup) const;
-  static void readYaml(detail::YamlReader& r, const TaskSetup& setup, std::string_view type,
-                       std::vector<PositionTaskConfig>& out);
+  static constexpr auto fields() {
+    using C = PositionTaskConfig;
+    return std::tuple{
+        nameField(&C::name), linkField(&C::link),
+        Field{"p_link", &C::p_link, task_doc::kPoint}.inYaml("offset"),
+        Field{"p_B_desired", &C::p_B_desired,
+              "default goal [m, base frame], used while ControlInput gives the task no goal"}
+            .inYaml("target"),
+        gainField(&C::gain_per_s),
+        Field{"goal_max_speed_mps", &C::goal_max_speed_mps,
+              "goal shaping: the tracked point moves toward the goal at most this fast [m/s]; 0 = no shaping"},
+        Field{"goal_max_accel_mps2", &C::goal_max_accel_mps2,
+              "goal shaping: and accelerates and brakes at most this much [m/s²]; 0 = no shaping"}};
+  }
 };
 
 class PositionTask : public Task {
@@ -57,11 +63,10 @@ class PositionTask : public Task {
   const Eigen::Vector3d& trackedGoal() const { return p_B_tracked_; }
 
  private:
-  int link_;
-  Eigen::Vector3d p_link_, p_B_desired_, p_B_, p_B_tracked_;
+  LinkPoint point_;
+  Eigen::Vector3d p_B_desired_, p_B_tracked_;
   Eigen::Vector3d goal_velocity_ = Eigen::Vector3d::Zero();  // the goal's own velocity this cycle [m/s]
   GoalShaper shaper_;
-  Eigen::Matrix3Xd Jp_;
 };
 
 }  // namespace setik

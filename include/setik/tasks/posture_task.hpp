@@ -1,30 +1,33 @@
 #pragma once
 // Joint posture task, equality-based: σ = q (n), J = I, goal.desired = q desired (n) [rad|m].
-#include <Eigen/Core>
-#include <array>
-#include <string>
-#include <string_view>
-#include <vector>
-
-#include "setik/tasks/task.hpp"
-#include "setik/tasks/task_setup.hpp"
+#include "setik/tasks/task_config_base.hpp"
 
 namespace setik {
 
-struct PostureTaskConfig {
+class PostureTask;
+
+struct PostureTaskConfig : TaskConfigBase<PostureTaskConfig, PostureTask, 0> {
   static constexpr std::string_view kType = "posture";
-  static constexpr std::array<std::string_view, 0> kYamlAliases{};
+  static constexpr std::string_view kSummary =
+      "Joint posture, equality task (one row per joint): σ = q. Goal: q [rad|m].";
 
   std::string name = "posture";
-  Eigen::VectorXd q_desired;  // size dof() [rad|m]; empty = the middle of each joint's limits
-                              // (0 for unlimited joints)
-  double gain_per_s = 1.0;    // K [1/s]
+  Eigen::VectorXd q_desired;
+  double gain_per_s = 1.0;
+
   int rows(const TaskSetup& setup) const { return setup.robot().dof(); }
-  std::string taskName(const TaskSetup&) const { return name; }
   void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
-  std::unique_ptr<Task> build(const TaskSetup& setup) const;
-  static void readYaml(detail::YamlReader& r, const TaskSetup& setup, std::string_view type,
-                       std::vector<PostureTaskConfig>& out);
+  void readOwnYaml(detail::YamlReader& r, const TaskSetup& setup);  // q_desired: dof() values
+  static constexpr auto fields() {
+    using C = PostureTaskConfig;
+    return std::tuple{
+        nameField(&C::name),
+        ownYaml(Field{"q_desired", &C::q_desired,
+                      "default goal, one value per joint [rad|m]; empty = the middle of each joint's limits "
+                      "(0 for a joint without limits)"}
+                    .inYaml("q")),
+        gainField(&C::gain_per_s)};
+  }
 };
 
 class PostureTask : public Task {

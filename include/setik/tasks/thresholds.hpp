@@ -6,6 +6,9 @@
 // A one-sided task leaves the other side at ±infinity.
 #include <limits>
 #include <string>
+#include <tuple>
+
+#include "setik/fields.hpp"
 
 namespace setik {
 
@@ -40,6 +43,15 @@ struct Thresholds {
   static Thresholds upperOnly(double safety, double physical, double epsilon);
   static Thresholds twoSided(double physical_lower, double safety_lower, double safety_upper,
                              double physical_upper, double epsilon);
+
+  static constexpr auto fields() {
+    using T = Thresholds;
+    return std::tuple{Field{"physical_lower", &T::physical_lower, "σ_m: the lower physical limit (−inf: none)"},
+                      Field{"safety_lower", &T::safety_lower, "σ_s,l: the lower safety threshold (−inf: no lower side)"},
+                      Field{"safety_upper", &T::safety_upper, "σ_s,u: the upper safety threshold (+inf: no upper side)"},
+                      Field{"physical_upper", &T::physical_upper, "σ_M: the upper physical limit (+inf: none)"},
+                      Field{"epsilon", &T::epsilon, "ε: the activation band inside the safety thresholds, > 0 (units of σ)"}};
+  }
 };
 
 }  // namespace setik

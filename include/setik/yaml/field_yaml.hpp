@@ -1,6 +1,6 @@
 #pragma once
 // YAML reading derived from a struct's field list (setik/fields.hpp): each field present in the
-// mapping is read by its type, with YamlReader's errors (file, key path, reason); an absent key
+// mapping (under its YAML key; not the ownYaml ones) is read by its type, with YamlReader's errors (file, key path, reason); an absent key
 // keeps the struct's default. A nested struct that has a field list is a child mapping, read
 // whole (an unknown key in it is an error). Range checks are the struct's validate().
 #include <Eigen/Core>
@@ -39,10 +39,11 @@ void readField(YamlReader& r, const std::string& key, M& v) {
   }
 }
 
-// The fields of T present in `r` (the caller finishes `r`: other keys may follow).
+// The fields of T present in `r`, each by its YAML key (the caller finishes `r`: other keys
+// may follow); fields marked ownYaml are left to the caller.
 template <HasFields T>
 void readFields(YamlReader& r, T& out) {
-  forEachField<T>([&](const auto& f) { readField(r, std::string(f.key), out.*(f.member)); });
+  forEachYamlField<T>([&](const auto& f) { readField(r, std::string(f.yamlKey()), out.*(f.member)); });
 }
 
 // A mapping that holds T's fields and nothing else, read over `out` (the defaults) and finished.
