@@ -91,7 +91,8 @@ constexpr void forEachYamlField(F&& f) {
 }
 
 // The key path of the first field in which a and b differ ("" when none does; a nested
-// struct's fields as "outer.inner", a list's as "list[i].inner"; numbers compared with ==, so NaN differs from itself).
+// struct's fields as "outer.inner", a list's as "list[i].inner"; numbers compared with ==, so
+// NaN differs from itself).
 template <HasFields T>
 std::string firstDifference(const T& a, const T& b) {
   std::string diff;
