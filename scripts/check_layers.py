@@ -4,8 +4,7 @@
 The library's folders, bottom to top (a folder of include/setik/ and its twin of src/):
 
     core        include/setik/*.hpp, src/*.cpp: errors, the robot model and kinematics, shapes
-                and their distances, the camera model, images, meshes, SIMD dispatch; and
-                src/simd/ (CORE_FOLDERS): the SIMD lanes of each instruction set
+                and their distances, the camera model, images, meshes, SIMD dispatch
     yaml        the strict YAML reader every configuration reader uses
     tasks       the tasks of the hierarchy
     control     the controller, the solver, the supervisor, the control laws
@@ -19,8 +18,7 @@ The library's folders, bottom to top (a folder of include/setik/ and its twin of
 
 Rules, each a failure naming the file and line:
   1. A library file includes "setik/<folder>/..." only for a folder at or below its own.
-  2. A library file includes a private header (one under src/) only from its own folder, or
-     one of core's (src/*.hpp, src/simd/): core is below every layer.
+  2. A library file includes a private header (one under src/) only from its own folder.
   3. A public header (include/setik/...) includes no private header.
   4. Files outside the library (tools, bindings, ros, bench, fuzz, tests) include no private
      header of the library.
@@ -34,8 +32,6 @@ import sys
 LAYERS = ["core", "yaml", "tasks", "control", "render", "perception", "online", "sim", "studies", "report"]
 RANK = {name: i for i, name in enumerate(LAYERS)}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
-# Folders of src/ that belong to core: private headers every layer may use.
-CORE_FOLDERS = ["simd"]
 CONSUMERS = ["tools", "bindings", "ros", "bench", "fuzz", "tests", "python"]
 
 
@@ -45,7 +41,7 @@ def library_folder(rel: pathlib.PurePosixPath):
     if parts[:2] == ("include", "setik"):
         return parts[2] if len(parts) > 3 else "core"
     if parts[:1] == ("src",):
-        return parts[1] if len(parts) > 2 and parts[1] not in CORE_FOLDERS else "core"
+        return parts[1] if len(parts) > 2 else "core"
     return None
 
 
@@ -87,7 +83,7 @@ def check(root: pathlib.Path):
                 problems.append(f"{where}: outside the library, includes the library's private {trel}")
             elif rel.parts[0] == "include":
                 problems.append(f"{where}: a public header includes the private {trel}")
-            elif library_folder(trel) not in (folder, "core"):
+            elif library_folder(trel) != folder:
                 problems.append(f"{where}: includes {trel}, private to {library_folder(trel)}")
         if folder is not None and folder not in RANK:
             problems.append(f"{rel}: folder '{folder}' is not a known layer ({', '.join(LAYERS)})")

@@ -1,11 +1,11 @@
 #pragma once
 // BaselineOps: the float lanes of the perception kernels (distance_kernel.hpp,
-// filter_kernel.hpp) on the build's baseline: SSE2 on x86-64 (src/simd/sse2.hpp), four pixels at
+// filter_kernel.hpp) on the build's baseline: SSE2 on x86-64 (include/setik/simd_sse2.hpp), four pixels at
 // a time; elsewhere one pixel at a time with the same operations. Internal linkage (see the
 // kernels).
 #include <cstdint>
 
-#include "../simd/sse2.hpp"
+#include "setik/simd_sse2.hpp"
 
 namespace setik::perception_detail {
 namespace {

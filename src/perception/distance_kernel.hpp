@@ -11,7 +11,7 @@
 // width; a group of pixels is handed over in increasing u, as one pixel at a time would be.
 //
 // Written once over the float lanes of an instruction set (Ops: simd::Sse2, simd::Avx or
-// simd::Avx512 of float, src/simd/; lanes.hpp lists their operations) and instantiated for
+// simd::Avx512 of float, setik/simd_*.hpp; simd_lanes.hpp lists their operations) and instantiated for
 // each: the baseline (baseline_ops.hpp) in depth_distance.cpp, AVX and AVX-512 in
 // kernels_avx*.cpp (each with its -m flag and -ffp-contract=off). Internal linkage, so that each
 // translation unit keeps its own copy.
@@ -20,7 +20,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "../simd/lanes.hpp"
+#include "setik/simd_lanes.hpp"
 #include "setik/perception/depth_tiles.hpp"
 
 namespace setik::perception_detail {

@@ -4,13 +4,13 @@
 // the virtual depth d > 0 and not (m valid and m <= d − t); a valid robot pixel is removed
 // (set to 0). The same float operations as one pixel at a time, at every width.
 //
-// Written once over the float lanes of an instruction set (src/simd/, as distance_kernel.hpp)
+// Written once over the float lanes of an instruction set (setik/simd_*.hpp, as distance_kernel.hpp)
 // and instantiated for the baseline (baseline_ops.hpp) in self_filter.cpp and for AVX and
 // AVX-512 in kernels_avx*.cpp. Internal linkage, so that each translation unit keeps its own
 // copy.
 #include <cstdint>
 
-#include "../simd/lanes.hpp"
+#include "setik/simd_lanes.hpp"
 
 namespace setik::perception_detail {
 

@@ -2,7 +2,7 @@
 // occlusion map's pixel kernels (occlusion_map_internal.hpp), eight pixels at a time
 // (AVX; this file is compiled with -mavx and -ffp-contract=off, and is only called when
 // the CPU supports AVX).
-#include "../simd/avx.hpp"
+#include "setik/simd_avx.hpp"
 #include "distance_kernel.hpp"
 #include "filter_kernel.hpp"
 #include "occlusion_map_internal.hpp"

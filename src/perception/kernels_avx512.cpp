@@ -2,7 +2,7 @@
 // occlusion map's pixel kernels (occlusion_map_internal.hpp), sixteen pixels at a time
 // (AVX-512F; this file is compiled with -mavx512f and -ffp-contract=off, and is only
 // called when the CPU supports AVX-512F).
-#include "../simd/avx512.hpp"
+#include "setik/simd_avx512.hpp"
 #include "distance_kernel.hpp"
 #include "filter_kernel.hpp"
 #include "occlusion_map_internal.hpp"

@@ -8,7 +8,7 @@
 #include <initializer_list>
 #include <limits>
 
-#include "../simd/lanes.hpp"
+#include "setik/simd_lanes.hpp"
 
 namespace setik::occlusion_detail {
 
@@ -40,7 +40,7 @@ void classifyPixels(const float* depth, const std::uint8_t* robot_px, const floa
                     std::uint8_t* raw_fg, std::uint8_t* rb0);
 
 // The SIMD parts of the three, several pixels at a time, written once over the float lanes of an
-// instruction set (Ops, src/simd/) with the same float operations as the scalar loops of
+// instruction set (Ops, setik/simd_*.hpp) with the same float operations as the scalar loops of
 // occlusion_pixels.cpp, so that every level gives the same bytes and depths. Instantiated for
 // SSE2 in occlusion_pixels.cpp and for AVX and AVX-512 in kernels_avx*.cpp; the function of the
 // level in use is chosen per call there. Each does whole groups of Ops::N pixels and returns

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../simd/sse2.hpp"
+#include "setik/simd_sse2.hpp"
 #include "occlusion_map_internal.hpp"
 #include "setik/simd.hpp"
 

@@ -7,7 +7,7 @@
 // one-pixel fallback.
 //
 // The kernel is written once, over the double lanes of an instruction set (Ops: simd::Sse2,
-// simd::Avx or simd::Avx512 of double, src/simd/), and instantiated for each: SSE2, the x86-64
+// simd::Avx or simd::Avx512 of double, setik/simd_*.hpp), and instantiated for each: SSE2, the x86-64
 // baseline, in depth_renderer.cpp; AVX and AVX-512 in cast_kernel_avx.cpp and
 // cast_kernel_avx512.cpp, compiled with their -m flag and -ffp-contract=off (no fused
 // multiply-add, which would round differently). Everything here has internal linkage so that
@@ -15,7 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "../simd/lanes.hpp"
+#include "setik/simd_lanes.hpp"
 
 namespace setik::render_detail {
 

@@ -1,6 +1,6 @@
 // The rectangle cast of cast_kernel.hpp, four pixels at a time (AVX; this file is compiled with
 // -mavx and -ffp-contract=off, and is only called when the CPU supports AVX).
-#include "../simd/avx.hpp"
+#include "setik/simd_avx.hpp"
 #include "cast_kernel.hpp"
 
 #if defined(__AVX__)

@@ -1,6 +1,6 @@
 // The rectangle cast of cast_kernel.hpp, eight pixels at a time (AVX-512F; this file is compiled
 // with -mavx512f and -ffp-contract=off, and is only called when the CPU supports AVX-512F).
-#include "../simd/avx512.hpp"
+#include "setik/simd_avx512.hpp"
 #include "cast_kernel.hpp"
 
 #if defined(__AVX512F__)

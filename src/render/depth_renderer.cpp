@@ -10,7 +10,7 @@
 #include <mutex>
 #include <thread>
 
-#include "../simd/sse2.hpp"
+#include "setik/simd_sse2.hpp"
 #include "cast_kernel.hpp"
 #include "depth_renderer_internal.hpp"
 #include "setik/error.hpp"

@@ -1,9 +1,9 @@
 #pragma once
-// The AVX lanes (lanes.hpp): eight floats or four doubles at a time. For the files compiled with
+// The AVX lanes (simd_lanes.hpp): eight floats or four doubles at a time. For the files compiled with
 // -mavx and -ffp-contract=off, which are only called when the CPU supports AVX. The 128-bit
-// steps (the last two of a reduction, the byte flags of each half) are SSE2's (sse2.hpp).
-#include "lanes.hpp"
-#include "sse2.hpp"
+// steps (the last two of a reduction, the byte flags of each half) are SSE2's (simd_sse2.hpp).
+#include "setik/simd_lanes.hpp"
+#include "setik/simd_sse2.hpp"
 
 #if defined(__AVX__)
 #include <immintrin.h>

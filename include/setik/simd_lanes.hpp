@@ -1,6 +1,6 @@
 #pragma once
 // What the SIMD kernels of every instruction set share, over a level's wrapper (Ops: Sse2<S>,
-// Avx<S> or Avx512<S> of sse2.hpp, avx.hpp, avx512.hpp, for S = float or double lanes). A
+// Avx<S> or Avx512<S> of simd_sse2.hpp, simd_avx.hpp, simd_avx512.hpp, for S = float or double lanes). A
 // level's wrapper provides, with the same names at every level:
 //   V (N lanes of S), M (N lane flags), N; set1, load, loadPartial(p, n) (p[0..n) in the first n
 //   lanes and 0 in the others, n < N, reading nothing past them); add, sub, mul, div; the
@@ -17,7 +17,8 @@
 // operations in the same order gives the same bits at every level (the AVX and AVX-512 files
 // are compiled with -ffp-contract=off: no fused multiply-add). Everything here and in the
 // wrappers has internal linkage, so that each translation unit, compiled with its own -m flags,
-// keeps its own copy.
+// keeps its own copy. These headers serve the library's own kernels (render and perception);
+// they are public only so that every layer reaches them through the core's include path.
 #include <bit>
 #include <cstdint>
 

@@ -1,8 +1,8 @@
 #pragma once
-// The AVX-512F lanes (lanes.hpp): sixteen floats or eight doubles at a time, their flags a mask
+// The AVX-512F lanes (simd_lanes.hpp): sixteen floats or eight doubles at a time, their flags a mask
 // register. For the files compiled with -mavx512f and -ffp-contract=off, which are only called
 // when the CPU supports AVX-512F.
-#include "lanes.hpp"
+#include "setik/simd_lanes.hpp"
 
 #if defined(__AVX512F__)
 #include <immintrin.h>

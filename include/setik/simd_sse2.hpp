@@ -1,8 +1,8 @@
 #pragma once
-// The SSE2 lanes (lanes.hpp): four floats or two doubles at a time. SSE2 is the x86-64
+// The SSE2 lanes (simd_lanes.hpp): four floats or two doubles at a time. SSE2 is the x86-64
 // baseline: the files that use these are compiled with the library's ordinary flags, which have
 // no fused multiply-add to contract into. Defined where the compiler targets SSE2.
-#include "lanes.hpp"
+#include "setik/simd_lanes.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
