@@ -47,7 +47,8 @@ struct Avx<float> : Arithmetic, VectorComparisons {
   static void storeMask(std::uint8_t* p, M m, int n, std::uint8_t one = 0xFF) {
     const __m128i m16 = _mm_packs_epi32(_mm_castps_si128(_mm256_castps256_ps128(m)),
                                         _mm_castps_si128(_mm256_extractf128_ps(m, 1)));
-    const long long bytes = _mm_cvtsi128_si64(_mm_packs_epi16(m16, m16)) & (one * 0x0101010101010101ll);
+    const std::uint64_t bytes = static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_packs_epi16(m16, m16))) &
+                                (one * 0x0101010101010101ull);
     std::memcpy(p, &bytes, static_cast<std::size_t>(n));
   }
   static M maskFromBytes(const std::uint8_t* p) {

@@ -58,7 +58,8 @@ struct Sse2<float> : Arithmetic, VectorComparisons {
     return _mm_cvtsi128_si32(_mm_packs_epi16(m16, m16));
   }
   static void storeMask(std::uint8_t* p, M m, int n, std::uint8_t one = 0xFF) {
-    const std::int32_t bytes = maskBytes(m) & (one * 0x01010101);
+    // Unsigned arithmetic: 0xFF · 0x01010101 does not fit a signed int.
+    const std::uint32_t bytes = static_cast<std::uint32_t>(maskBytes(m)) & (one * 0x01010101u);
     std::memcpy(p, &bytes, static_cast<std::size_t>(n));
   }
   static M maskFromBytes(const std::uint8_t* p) {
