@@ -43,6 +43,23 @@ find_package(fcl 0.7 REQUIRED)  # exact distances for the simulation judge
 find_package(embree 3 REQUIRED)   # BVH ray casting and closest-point queries on triangle meshes
 find_package(assimp REQUIRED)     # mesh files (STL, COLLADA, ...) referenced by URDFs
 
+# ---------------------------------------------------------------- field lists
+# The members and field lists of the configuration and summary structs are written from
+# schema/ (scripts/generate_fields.py) into the build tree when CMake configures; a change to a
+# schema file or to the generator configures again, and only the changed files are rewritten.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(SETIK_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/generated/include)
+file(GLOB_RECURSE SETIK_SCHEMAS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schema/*.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${SETIK_SCHEMAS} ${PROJECT_SOURCE_DIR}/scripts/generate_fields.py)
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/generate_fields.py
+          ${PROJECT_SOURCE_DIR}/schema ${SETIK_GENERATED_INCLUDE}
+  RESULT_VARIABLE setik_fields_result ERROR_VARIABLE setik_fields_error)
+if(NOT setik_fields_result EQUAL 0)
+  message(FATAL_ERROR "the field lists could not be written from schema/: ${setik_fields_error}")
+endif()
+
 # ---------------------------------------------------------------- library
 file(GLOB_RECURSE SETIK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(setik SHARED ${SETIK_SOURCES})
@@ -57,6 +74,7 @@ option(SETIK_UNITY_BUILD "compile the library as a unity build (batches of 8 fil
 set_target_properties(setik PROPERTIES UNITY_BUILD ${SETIK_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
 target_include_directories(setik PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${SETIK_GENERATED_INCLUDE}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(setik
   PUBLIC Eigen3::Eigen
@@ -105,7 +123,7 @@ install(TARGETS setik EXPORT setikTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/setik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/setik ${SETIK_GENERATED_INCLUDE}/setik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # Data shipped with setik (robots, scenarios, plotting scripts); a directory that is absent from
 # the checkout (e.g. not written yet) is skipped rather than failing the install.
 foreach(data_dir robots scenarios python)

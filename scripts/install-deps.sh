@@ -15,6 +15,7 @@ packages=(
   libglpk-dev   # GLPK: the linear programmes that test the solver's saturation (test oracle)
   clang libclang-rt-14-dev
   python3 python3-matplotlib python3-numpy
+  python3-yaml  # PyYAML: scripts/generate_fields.py writes the field lists from schema/ at configure time
   libjs-three   # three.js, inlined in the replay page (setik run's replay.html)
   chromium      # headless browser for the replay page's test (ctest label browser)
   python3-dev pybind11-dev python3-pytest

@@ -1,12 +1,13 @@
 #pragma once
-// Field lists: a plain configuration or summary struct names each of its fields once, in a
-// static function that returns them as a tuple,
+// Field lists: a plain configuration or summary struct has a static function that returns its
+// fields as a tuple,
 //
 //   struct SafetyConfig {
 //     double perception_timeout_s = 0.100;
 //     ...
 //     static constexpr auto fields() {
-//       return std::tuple{Field{"perception_timeout_s", &SafetyConfig::perception_timeout_s,
+//       using C = SafetyConfig;
+//       return std::tuple{Field{"perception_timeout_s", &C::perception_timeout_s,
 //                               "max age of the newest obstacle data [s]"}, ...};
 //     }
 //   };
@@ -14,8 +15,11 @@
 // and everything that reads, writes or shows the struct derives from that list: the YAML
 // reading (setik/yaml/field_yaml.hpp: the same strict errors that name file, key and reason),
 // JSON writing and reading (setik/yaml/field_json.hpp), the Python attributes, and the
-// reference tables of docs/ (`setik reference`). A new field is then written in the struct
-// and its line of the list, and nowhere else. Range checks stay in the struct's validate().
+// reference tables of docs/ (`setik reference`). The members and the list are not written by
+// hand: each field is one entry of a schema file (schema/<area>/<header>.yaml: its type,
+// default and meaning), from which scripts/generate_fields.py writes the struct's
+// "setik/<area>/fields/<Struct>.inc", included in the struct's body. A new field is then one
+// schema entry and nowhere else. Range checks stay in the struct's validate().
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdio>

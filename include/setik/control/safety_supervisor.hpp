@@ -63,39 +63,8 @@ namespace setik {
 class Controller;
 
 struct SafetyConfig {
-  double perception_timeout_s = 0.100;
-  double max_deceleration_rad_s2 = 0.0;
-  double max_acceleration_rad_s2 = 1.0;
-  double jump_ratio = 1.5;
-  double jump_abs_rad = 0.01;
-  bool check_perception = true;
-  bool stop_on_unknown = true;
-  bool stop_inside_physical = true;
-  double contact_distance_m = 0.02;
-  double evading_speed_mps = 0.001;
-  double pushed_tolerance = 0.005;
+  #include "setik/control/fields/SafetyConfig.inc"  // members and fields() from schema/control/safety_supervisor.yaml
 
-  static constexpr auto fields() {
-    using C = SafetyConfig;
-    return std::tuple{
-        Field{"perception_timeout_s", &C::perception_timeout_s, "max age of the newest obstacle data [s]"},
-        Field{"max_deceleration_rad_s2", &C::max_deceleration_rad_s2,
-              "deceleration bound of every joint while stopping [rad/s²]; 0: each joint's acceleration "
-              "limit in the controller (none set: the stop is immediate)"},
-        Field{"max_acceleration_rad_s2", &C::max_acceleration_rad_s2,
-              "growth of the largest joint speed while resuming [rad/s²]"},
-        Field{"jump_ratio", &C::jump_ratio, "tolerance factor on q̇max·Δt of the joint-state jump check"},
-        Field{"jump_abs_rad", &C::jump_abs_rad, "absolute tolerance added to the jump check [rad|m]"},
-        Field{"check_perception", &C::check_perception, "stale and unknown-space checks (with control points)"},
-        Field{"stop_on_unknown", &C::stop_on_unknown, "unknown surroundings of a control point stop the arm"},
-        Field{"stop_inside_physical", &C::stop_inside_physical,
-              "contact, not evading inside σ_m, and pushed set-based tasks stop the arm"},
-        Field{"contact_distance_m", &C::contact_distance_m, "an obstacle this close counts as contact [m]"},
-        Field{"evading_speed_mps", &C::evading_speed_mps, "inside σ_m, J q̇ above this counts as evading [m/s]"},
-        Field{"pushed_tolerance", &C::pushed_tolerance,
-              "an inserted task driven toward its invalid side faster than this (its σ per s) stops the arm"},
-    };
-  }
   // Throws setik::Error(source, "safety.<field>", reason).
   void validate(const std::string& source = "safety config") const;
 };

@@ -47,36 +47,8 @@
 namespace setik {
 
 struct ServoSlowdownConfig {
-  bool collision_check = true;
-  bool singularity_check = true;
-  double collision_check_rate_hz = 10.0;
-  double scene_collision_proximity_threshold_m = 0.02;
-  double robot_radius_m = 0.05;
-  double joint_limit_margin_rad = 0.1;
-  double lower_singularity_threshold = 17.0;
-  double hard_stop_singularity_threshold = 30.0;
-  double damping_m = 0.01;
-  double max_linear_speed_mps = 0.2;
+  #include "setik/control/fields/ServoSlowdownConfig.inc"  // members and fields() from schema/control/servo_slowdown.yaml
 
-  static constexpr auto fields() {
-    using C = ServoSlowdownConfig;
-    return std::tuple{
-        Field{"collision_check", &C::collision_check, "the obstacle slow-down and halt"},
-        Field{"singularity_check", &C::singularity_check, "the singularity slow-down and halt"},
-        Field{"collision_check_rate_hz", &C::collision_check_rate_hz, "rate of the distance checks [Hz] (MoveIt Servo default)"},
-        Field{"scene_collision_proximity_threshold_m", &C::scene_collision_proximity_threshold_m,
-              "distance below which the command slows down to a halt [m] (MoveIt Servo default)"},
-        Field{"robot_radius_m", &C::robot_radius_m, "arm radius about a control point [m]"},
-        Field{"joint_limit_margin_rad", &C::joint_limit_margin_rad,
-              "a joint this near its limit and moving toward it halts [rad] (MoveIt Servo default)"},
-        Field{"lower_singularity_threshold", &C::lower_singularity_threshold,
-              "condition number where the slow-down starts (MoveIt Servo default)"},
-        Field{"hard_stop_singularity_threshold", &C::hard_stop_singularity_threshold,
-              "condition number of the halt (MoveIt Servo default)"},
-        Field{"damping_m", &C::damping_m, "λ of the damped least squares [m]"},
-        Field{"max_linear_speed_mps", &C::max_linear_speed_mps, "end-effector speed bound [m/s] (the Jaco² datasheet's maximum)"},
-    };
-  }
   // Throws setik::Error(source, "servo.<field>", reason).
   void validate(const std::string& source) const;
 };

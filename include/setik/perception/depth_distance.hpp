@@ -60,21 +60,8 @@
 namespace setik {
 
 struct DepthDistanceOptions {
-  double rho_m = 0.5;
-  double min_valid_depth_m = 0.0;
-  double max_valid_depth_m = std::numeric_limits<double>::infinity();
-  bool shadows_from_any_depth = true;  // see above
+  #include "setik/perception/fields/DepthDistanceOptions.inc"  // members and fields() from schema/perception/depth_distance.yaml
 
-  static constexpr auto fields() {
-    using C = DepthDistanceOptions;
-    return std::tuple{
-        Field{"rho_m", &C::rho_m, "half side of the region of surveillance [m]"},
-        Field{"min_valid_depth_m", &C::min_valid_depth_m, "depths at or below this are invalid [m]"},
-        Field{"max_valid_depth_m", &C::max_valid_depth_m, "depths above this are invalid [m]"},
-        Field{"shadows_from_any_depth", &C::shadows_from_any_depth,
-              "an occluder nearer than the point's depth minus ρ still casts its shadow"},
-    };
-  }
   void validate() const;               // throws setik::Error("DepthDistanceOptions", field, reason)
 };
 

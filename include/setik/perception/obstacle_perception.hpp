@@ -17,18 +17,7 @@
 namespace setik {
 
 struct ObstaclePerceptionOptions {
-  SelfFilterOptions filter;
-  OutlierRejectionOptions outliers;  // applied to the self-filtered frame (on by default)
-  DepthDistanceOptions distance;
-
-  static constexpr auto fields() {
-    using C = ObstaclePerceptionOptions;
-    return std::tuple{
-        Field{"filter", &C::filter, "the self-filter (SelfFilterOptions)"},
-        Field{"outliers", &C::outliers, "outlier rejection on the self-filtered frame (OutlierRejectionOptions)"},
-        Field{"distance", &C::distance, "depth-space distances (DepthDistanceOptions)"},
-    };
-  }
+  #include "setik/perception/fields/ObstaclePerceptionOptions.inc"  // members and fields() from schema/perception/obstacle_perception.yaml
 };
 
 class ObstaclePerception {

@@ -88,31 +88,10 @@
 namespace setik {
 
 struct OcclusionMapOptions {
-  bool enabled = false;
-  double voxel_m = 0.05;
+  #include "setik/perception/fields/OcclusionMapOptions.inc"  // members and fields() from schema/perception/occlusion_map.yaml
   Eigen::Vector3d box_min_B = Eigen::Vector3d(-1.5, -1.5, -0.5);  // the guarded cell [m, B]
   Eigen::Vector3d box_max_B = Eigen::Vector3d(1.5, 1.5, 1.5);     // (YAML: box: {min, max})
-  double human_speed_mps = 2.0;
-  double person_reach_m = 0.85;
-  double free_margin_m = 0.02;
-  double foreground_tolerance_m = 0.05;
-  double foreground_tolerance_per_m = 0.02;
 
-  static constexpr auto fields() {
-    using C = OcclusionMapOptions;
-    return std::tuple{
-        Field{"enabled", &C::enabled, "the occlusion map on (opt-in: see docs/design.md)"},
-        Field{"voxel_m", &C::voxel_m, "voxel side [m]"},
-        Field{"human_speed_mps", &C::human_speed_mps, "growth of the possible region (ISO 13855 hand speed) [m/s]"},
-        Field{"person_reach_m", &C::person_reach_m,
-              "hidden space a seen person's surface can reach into (ISO 13855 C) [m]"},
-        Field{"free_margin_m", &C::free_margin_m, "a voxel is free when its far side is this much in front of the pixels [m]"},
-        Field{"foreground_tolerance_m", &C::foreground_tolerance_m,
-              "a depth nearer than the static depth by more than this is foreground [m]"},
-        Field{"foreground_tolerance_per_m", &C::foreground_tolerance_per_m,
-              "plus this per metre of depth [m/m]"},
-    };
-  }
   // Throws setik::Error(source, field_prefix + "<field>", reason).
   void validate(const std::string& source = "OcclusionMapOptions", const std::string& field_prefix = "occlusion.") const;
 };

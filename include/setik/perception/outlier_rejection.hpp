@@ -22,22 +22,8 @@
 namespace setik {
 
 struct OutlierRejectionOptions {
-  bool enabled = true;
-  int window_radius_px = 1;
-  int min_neighbours = 2;
-  double depth_tolerance_m = 0.02;
-  double depth_tolerance_per_m = 0.03;
+  #include "setik/perception/fields/OutlierRejectionOptions.inc"  // members and fields() from schema/perception/outlier_rejection.yaml
 
-  static constexpr auto fields() {
-    using C = OutlierRejectionOptions;
-    return std::tuple{
-        Field{"enabled", &C::enabled, "drop depth pixels too few neighbours support"},
-        Field{"window_radius_px", &C::window_radius_px, "1: 3×3 window, 2: 5×5 (1..3)"},
-        Field{"min_neighbours", &C::min_neighbours, "supporting neighbours needed, of the window's other pixels (1..(2r+1)²−1)"},
-        Field{"depth_tolerance_m", &C::depth_tolerance_m, "similar depth: |d_n − d| <= this + per_m · d [m]"},
-        Field{"depth_tolerance_per_m", &C::depth_tolerance_per_m, "plus this per metre of depth (noise grows with depth) [m/m]"},
-    };
-  }
   // Throws setik::Error(source, field_prefix + field, reason), e.g. source a scenario file and
   // field_prefix "perception.outliers.".
   void validate(const std::string& source = "OutlierRejectionOptions", const std::string& field_prefix = "") const;

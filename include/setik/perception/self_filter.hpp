@@ -28,20 +28,8 @@
 namespace setik {
 
 struct SelfFilterOptions {
-  double scale = 1.0;
-  double padding_m = 0.0;
-  double tolerance_m = 0.05;
+  #include "setik/perception/fields/SelfFilterOptions.inc"  // members and fields() from schema/perception/self_filter.yaml
 
-  static constexpr auto fields() {
-    using C = SelfFilterOptions;
-    return std::tuple{
-        Field{"scale", &C::scale, "multiplies every dimension of each collision shape"},
-        Field{"padding_m", &C::padding_m, "then added on every surface [m]"},
-        Field{"tolerance_m", &C::tolerance_m,
-              "a pixel is the robot's when its depth exceeds the virtual depth minus this [m] "
-              "(realtime_urdf_filter's default)"},
-    };
-  }
   // Throws setik::Error(source, field_prefix + field, reason) on non-finite or negative values.
   void validate(const std::string& source = "SelfFilterOptions", const std::string& field_prefix = "") const;
 };

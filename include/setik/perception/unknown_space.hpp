@@ -37,22 +37,8 @@
 namespace setik {
 
 struct UnknownSpaceOptions {
-  double max_lost_fraction = 0.5;
-  int min_expected_pixels = 500;
-  int own_pixel_radius = 4;
-  double own_invalid_fraction = 0.9;
-  bool outside_view_is_unknown = false;
+  #include "setik/perception/fields/UnknownSpaceOptions.inc"  // members and fields() from schema/perception/unknown_space.yaml
 
-  static constexpr auto fields() {
-    using C = UnknownSpaceOptions;
-    return std::tuple{
-        Field{"max_lost_fraction", &C::max_lost_fraction, "fraction of the window's baseline-valid pixels lost above which the point is unknown"},
-        Field{"min_expected_pixels", &C::min_expected_pixels, "fewer baseline-valid pixels in the window: no judgement"},
-        Field{"own_pixel_radius", &C::own_pixel_radius, "r: the (2r+1)² pixels around P's own pixel"},
-        Field{"own_invalid_fraction", &C::own_invalid_fraction, "fraction of the pixels around the own pixel invalid above which the point is unknown (a blocked camera: all)"},
-        Field{"outside_view_is_unknown", &C::outside_view_is_unknown, "a point no camera has in view"},
-    };
-  }
   // Throws setik::Error(source, "unknown_space.<field>", reason).
   void validate(const std::string& source = "UnknownSpaceOptions") const;
 };

@@ -41,66 +41,16 @@ namespace setik::sim {
 struct SweepOptions;
 
 struct CellCamera {
-  Eigen::Vector3d p_B_eye = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_B_target = Eigen::Vector3d::Zero();
-  double azimuth_deg = 0.0;
-  double distance_m = 0.0;
-  double height_m = 0.0;
-  double latency_s = 0.0;
-  double calibration_translation_m = 0.0;
-  double calibration_rotation_deg = 0.0;
-  int redraws = 0;
-
-  static constexpr auto fields() {
-    using C = CellCamera;
-    return std::tuple{
-        Field{"eye_m", &C::p_B_eye, "the camera's eye [m, B]"},
-        Field{"target_m", &C::p_B_target, "its look-at target [m, B]"},
-        Field{"azimuth_deg", &C::azimuth_deg, "the eye's azimuth about B's z axis, atan2(y, x), in [0, 360) [deg]"},
-        Field{"distance_m", &C::distance_m, "the eye's horizontal distance from B's z axis [m]"},
-        Field{"height_m", &C::height_m, "the eye's z in B [m]"},
-        Field{"latency_s", &C::latency_s, "capture to perception [s]"},
-        Field{"calibration_translation_m", &C::calibration_translation_m,
-              "|translation of the calibration error ΔX| (drawn) [m]"},
-        Field{"calibration_rotation_deg", &C::calibration_rotation_deg, "rotation angle of ΔX (drawn) [deg]"},
-        Field{"redraws", &C::redraws, "poses refused by the coverage rule before this one"},
-    };
-  }
+  #include "setik/studies/fields/CellCamera.inc"  // members and fields() from schema/studies/cell_variant.yaml
 };
 
 struct CellPerson {
-  double rotation_deg = 0.0;
-  double start_azimuth_deg = 0.0;
-  double body_speed_mps = 0.0;
-  double lead_s = 0.0;
-  double peak_body_speed_mps = 0.0;
-  double peak_hand_speed_mps = 0.0;
-
-  static constexpr auto fields() {
-    using C = CellPerson;
-    return std::tuple{
-        Field{"rotation_deg", &C::rotation_deg, "the script's rotation about B's z axis, in [0, 360) [deg]"},
-        Field{"start_azimuth_deg", &C::start_azimuth_deg,
-              "the feet centre's azimuth at t = 0 about B's z axis, in [0, 360) [deg]"},
-        Field{"body_speed_mps", &C::body_speed_mps, "body speed drawn [m/s]"},
-        Field{"lead_s", &C::lead_s, "idle lead-in before the first motion [s]"},
-        Field{"peak_body_speed_mps", &C::peak_body_speed_mps, "measured over the run: the feet centre's peak [m/s]"},
-        Field{"peak_hand_speed_mps", &C::peak_hand_speed_mps, "measured over the run: the faster hand's peak [m/s]"},
-    };
-  }
+  #include "setik/studies/fields/CellPerson.inc"  // members and fields() from schema/studies/cell_variant.yaml
 };
 
 struct CellDraw {
-  std::vector<CellCamera> cameras;
-  std::vector<CellPerson> people;
-  bool occlusion = true;
+  #include "setik/studies/fields/CellDraw.inc"  // members and fields() from schema/studies/cell_variant.yaml
 
-  static constexpr auto fields() {
-    using C = CellDraw;
-    return std::tuple{Field{"occlusion", &C::occlusion, "the occlusion map was on"},
-                      Field{"cameras", &C::cameras, "the cameras drawn"},
-                      Field{"people", &C::people, "the people drawn"}};
-  }
   // The run's approach speed: the fastest person's measured peak body (feet-centre) speed.
   double approachSpeedMps() const;
 };

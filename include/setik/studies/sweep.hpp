@@ -46,46 +46,13 @@
 namespace setik::sim {
 
 struct SweepOptions {
-  int runs = 100;
-  std::uint64_t seed = 1;
-  double min_speed_mps = 0.1;
-  double max_speed_mps = 0.5;
-  double duration_s = 0.0;
+  #include "setik/studies/fields/SweepOptions.inc"  // members and fields() from schema/studies/sweep.yaml
   int threads = 2;                       // who runs the variants, not what they are: not listed
-  double lead_min_s = 1.0;
-  double lead_max_s = 3.0;
-  double max_idle_s = 2.0;
-  bool every_motion_at_speed = false;
-  double path_rotation_deg = 10.0;
-  double path_shift_m = 0.05;
-  double target_jitter_m = 0.05;
-  double noise_scale_min = 0.5;
-  double noise_scale_max = 2.0;
   int shard_index = 0, shard_count = 1;  // run only this block of the indices (0 <= index < count)
   CellOptions cell;                      // the randomized cell (off by default)
 
   // The options that define the variants (sweep.json's `options`; the cell is written under
   // options.cell when enabled, the shard beside the options).
-  static constexpr auto fields() {
-    using C = SweepOptions;
-    return std::tuple{
-        Field{"runs", &C::runs, "variants in the whole sweep"},
-        Field{"seed", &C::seed, "the sweep's seed (each run's is a hash of it and the run's index)"},
-        Field{"every_motion_at_speed", &C::every_motion_at_speed,
-              "each moving segment peaks at the drawn speed (else the fastest, the others in proportion)"},
-        Field{"min_speed_mps", &C::min_speed_mps, "approach speed drawn, least [m/s]"},
-        Field{"max_speed_mps", &C::max_speed_mps, "... and most [m/s]"},
-        Field{"duration_s", &C::duration_s, "each run's length [s]; 0: the warped timeline's end + 2 s"},
-        Field{"lead_min_s", &C::lead_min_s, "idle lead-in before the first motion, least [s]"},
-        Field{"lead_max_s", &C::lead_max_s, "... and most [s]"},
-        Field{"max_idle_s", &C::max_idle_s, "idle segments keep at most this [s]"},
-        Field{"path_rotation_deg", &C::path_rotation_deg, "people's paths rotated about B's z axis by up to ± this [deg]"},
-        Field{"path_shift_m", &C::path_shift_m, "... and shifted by up to this [m]"},
-        Field{"target_jitter_m", &C::target_jitter_m, "each goal coordinate jittered by up to ± this [m]"},
-        Field{"noise_scale_min", &C::noise_scale_min, "camera noise σ scaled by a factor drawn from this"},
-        Field{"noise_scale_max", &C::noise_scale_max, "... to this"},
-    };
-  }
   void validate() const;                 // throws setik::Error("sweep", "--field", reason)
 };
 
@@ -97,48 +64,15 @@ struct IndexRange {
 IndexRange shardRange(int runs, int index, int count);
 
 struct SweepRun {
-  int index = 0;
-  std::uint64_t seed = 0;
-  // The approach speed: the peak scripted body-part speed; in a cell sweep, the fastest
-  // person's measured feet-centre peak.
-  double speed_mps = 0.0;
-  double duration_s = 0.0;
-  double min_distance_m = 0.0;
-  double min_true_distance_m = 0.0;
+  // The plain fields, in sweep.json's per-run records; the judge, the cell and the stop
+  // reasons are written beside them.
+  #include "setik/studies/fields/SweepRun.inc"  // members and fields() from schema/studies/sweep.yaml
   JudgeSummary judge;                // the run's verdict
-  long non_finite_commands = 0;
-  int stops = 0;
-  double time_stopped_s = 0.0;
-  int waypoints_reached = 0;
-  int waypoints_started = 0;
-  double wall_time_s = 0.0;
-  std::string error;
   bool violated() const;             // judged robot-caused violations, joint limits, walls, or an error
   CellDraw cell;                     // the cell drawn (options.cell.enabled only)
   // Control steps each supervisor reason held (SafetySummary::reason_steps; written in
   // sweep.json for cell sweeps only, by reason name, the non-zero ones).
   std::array<long, safety_reason::kNumSafetyReasons> stop_reason_steps{};
-
-  // The plain fields, in sweep.json's per-run records; the judge, the cell and the stop
-  // reasons are written beside them.
-  static constexpr auto fields() {
-    using C = SweepRun;
-    return std::tuple{
-        Field{"index", &C::index, "the run's index in the sweep"},
-        Field{"seed", &C::seed, "the run's seed (camera noise, random faults)"},
-        Field{"speed_mps", &C::speed_mps, "the approach speed [m/s]"},
-        Field{"duration_s", &C::duration_s, "simulated time [s]"},
-        Field{"min_distance_m", &C::min_distance_m, "perceived, least over the control points [m] (null: never seen)"},
-        Field{"min_true_distance_m", &C::min_true_distance_m, "true, least over the control points [m]"},
-        Field{"non_finite_commands", &C::non_finite_commands, "commands that were not finite"},
-        Field{"stops", &C::stops, "SafetySupervisor stops"},
-        Field{"time_stopped_s", &C::time_stopped_s, "time in Stopping or Holding [s]"},
-        Field{"waypoints_reached", &C::waypoints_reached, "visits that reached their waypoint"},
-        Field{"waypoints_started", &C::waypoints_started, "visits started"},
-        Field{"wall_time_s", &C::wall_time_s, "wall time of the run [s]"},
-        Field{"error", &C::error, "what the run threw (\"\": nothing; a throw counts as a violation)"},
-    };
-  }
 };
 
 // Where a merged result came from (one entry per shard result).

@@ -33,24 +33,10 @@ struct AxisAlignmentTaskConfig : TaskConfigBase<AxisAlignmentTaskConfig, AxisAli
       "Axis alignment, equality task (2 rows): a body axis of a link points along a direction of the base frame, "
       "the rotation about it left free. Goal: the direction x, y, z (base frame; a zero vector keeps the last).";
 
-  std::string name = "ee_axis";
-  std::string link;
-  Eigen::Vector3d axis_link = Eigen::Vector3d::UnitZ();
-  Eigen::Vector3d direction_B = Eigen::Vector3d::UnitZ();
-  double gain_per_s = 1.0;
+  #include "setik/tasks/fields/AxisAlignmentTaskConfig.inc"  // members and fields() from schema/tasks/axis_alignment_task.yaml
 
   void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
   void readOwnYaml(detail::YamlReader& r, const TaskSetup& setup);  // axis, direction: not zero
-  static constexpr auto fields() {
-    using C = AxisAlignmentTaskConfig;
-    return std::tuple{
-        nameField(&C::name), linkField(&C::link),
-        Field{"axis_link", &C::axis_link, "the body axis a in the link frame, not zero (normalised)"}.inYaml("axis"),
-        Field{"direction_B", &C::direction_B,
-              "default goal: the direction d the axis is to point along [base frame], not zero (normalised)"}
-            .inYaml("direction"),
-        gainField(&C::gain_per_s)};
-  }
 };
 
 class AxisAlignmentTask : public Task {

@@ -17,34 +17,10 @@ struct FieldOfViewTaskConfig : TaskConfigBase<FieldOfViewTaskConfig, FieldOfView
       "Field of view, set-based, upper bound (1 row): the angle θ [rad] between a tool axis and the direction to "
       "a target point. Goal: the target x, y, z [m, base frame].";
 
-  std::string name = "field_of_view";
-  std::string link;
-  Eigen::Vector3d p_link = Eigen::Vector3d::Zero();
-  Eigen::Vector3d axis_link = Eigen::Vector3d::UnitZ();
-  Eigen::Vector3d p_B_target = Eigen::Vector3d::Zero();
-  double safety_angle_rad = 0.35;
-  double physical_angle_rad = 0.6;
-  double epsilon_rad = 0.05;
-  double gain_per_s = 1.0;
+  #include "setik/tasks/fields/FieldOfViewTaskConfig.inc"  // members and fields() from schema/tasks/field_of_view_task.yaml
 
   void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
   void readOwnYaml(detail::YamlReader& r, const TaskSetup& setup);  // axis: not zero
-  static constexpr auto fields() {
-    using C = FieldOfViewTaskConfig;
-    return std::tuple{
-        nameField(&C::name), linkField(&C::link),
-        Field{"p_link", &C::p_link, "the viewpoint in the link frame [m]"}.inYaml("offset"),
-        Field{"axis_link", &C::axis_link, "the tool or camera axis in the link frame, not zero (normalised)"}
-            .inYaml("axis"),
-        Field{"p_B_target", &C::p_B_target, "default target point, the one to keep in view [m, base frame]"}
-            .inYaml("target"),
-        Field{"safety_angle_rad", &C::safety_angle_rad,
-              "σ_s: the angle between axis and target the task restores when inserted [rad], > epsilon_rad"},
-        Field{"physical_angle_rad", &C::physical_angle_rad,
-              "σ_M: the angle that must never be exceeded [rad], > σ_s, <= π"},
-        Field{"epsilon_rad", &C::epsilon_rad, "the activation band below σ_s [rad], > 0"},
-        gainField(&C::gain_per_s)};
-  }
 };
 
 class FieldOfViewTask : public SetBasedTask {

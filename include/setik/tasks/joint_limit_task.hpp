@@ -17,14 +17,7 @@ struct JointLimitTaskConfig : TaskConfigBase<JointLimitTaskConfig, JointLimitTas
       "joint of `joints: [names]`, or the one of `joint: name`.";
   static constexpr std::array<std::string_view, 1> kYamlAliases{"joint_limits"};
 
-  std::string name;
-  std::string joint;
-  int joint_index = -1;
-  double safety_margin_rad = 0.1;
-  double epsilon_rad = 0.05;
-  double gain_per_s = 1.0;
-  double lower_rad = std::numeric_limits<double>::quiet_NaN();
-  double upper_rad = std::numeric_limits<double>::quiet_NaN();
+  #include "setik/tasks/fields/JointLimitTaskConfig.inc"  // members and fields() from schema/tasks/joint_limit_task.yaml
 
   std::string taskName(const TaskSetup&) const;
   void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
@@ -32,22 +25,6 @@ struct JointLimitTaskConfig : TaskConfigBase<JointLimitTaskConfig, JointLimitTas
   void expandYaml(detail::YamlReader& r, const TaskSetup& setup, std::string_view type,
                   std::vector<JointLimitTaskConfig>& out) const;
   int resolveJoint(const RobotModel& model) const;  // throws when unknown
-  static constexpr auto fields() {
-    using C = JointLimitTaskConfig;
-    return std::tuple{
-        Field{"name", &C::name, "the task's name; empty = \"limit_\" + the joint's name (YAML: only with a single joint)"},
-        ownYaml(Field{"joint", &C::joint,
-                      "the movable joint by name; empty = joint_index (YAML: `joint: name`, or `joints: [names]` "
-                      "for one task each)"}),
-        ownYaml(Field{"joint_index", &C::joint_index, "the joint by its index in q (0-based) when `joint` is empty"}
-                    .inYaml(kNotInYaml)),
-        Field{"safety_margin_rad", &C::safety_margin_rad,
-              "σ_s − σ_m: how far inside each limit the safety threshold lies [rad|m], > 0"},
-        Field{"epsilon_rad", &C::epsilon_rad, "σ_a − σ_s: the activation band inside the safety thresholds [rad|m], > 0"},
-        gainField(&C::gain_per_s),
-        Field{"lower_rad", &C::lower_rad, "the lower position limit σ_m [rad|m]; NaN (YAML: absent) = the URDF's"},
-        Field{"upper_rad", &C::upper_rad, "the upper position limit σ_M [rad|m]; NaN (YAML: absent) = the URDF's"}};
-  }
 };
 
 class JointLimitTask : public SetBasedTask {

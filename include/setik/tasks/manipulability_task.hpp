@@ -18,34 +18,11 @@ struct ManipulabilityTaskConfig : TaskConfigBase<ManipulabilityTaskConfig, Manip
   static constexpr std::string_view kSummary =
       "Manipulability lower bound, set-based (1 row): w = sqrt(det(J Jᵀ)) of a link's Jacobian.";
 
-  std::string name = "manipulability";
-  std::string link;
-  bool position_only = false;
-  double physical_minimum = 0.0;
-  double safety_minimum = 0.02;
-  double epsilon = 0.01;
-  GradientMethod gradient = GradientMethod::Analytic;
-  double fd_step_rad = 1e-6;
-  double gain_per_s = 1.0;
+  #include "setik/tasks/fields/ManipulabilityTaskConfig.inc"  // members and fields() from schema/tasks/manipulability_task.yaml
 
   void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
   std::unique_ptr<Task> build(const TaskSetup& setup) const;
   void readOwnYaml(detail::YamlReader& r, const TaskSetup& setup);  // gradient
-  static constexpr auto fields() {
-    using C = ManipulabilityTaskConfig;
-    return std::tuple{
-        nameField(&C::name),
-        Field{"link", &C::link, "chain link whose Jacobian J gives w = sqrt(det(J Jᵀ)); empty = the tip link"},
-        Field{"position_only", &C::position_only, "w of the 3×n position rows of J (false: of the whole 6×n J)"},
-        Field{"physical_minimum", &C::physical_minimum, "σ_m: the w that must never be reached (units of w), >= 0"},
-        Field{"safety_minimum", &C::safety_minimum, "σ_s: the w the task restores when inserted (units of w), > σ_m"},
-        Field{"epsilon", &C::epsilon, "the activation band above σ_s (units of w), > 0"},
-        ownYaml(Field{"gradient", &C::gradient,
-                      "how ∂w/∂q is computed: analytic (revolute joints only) or finite_difference "
-                      "(YAML: `gradient: analytic | finite_difference`)"}),
-        Field{"fd_step_rad", &C::fd_step_rad, "the central differences' step [rad|m], in (0, 0.1]"},
-        gainField(&C::gain_per_s)};
-  }
 };
 
 // w of a 6×n (or 3×n with position_only) Jacobian.

@@ -40,20 +40,7 @@ struct ObstacleTaskConfig : TaskConfigBase<ObstacleTaskConfig, ObstacleTask, 1> 
       "obstacle point of the point's input slot. One task per control point and rank.";
   static constexpr std::array<std::string_view, 1> kYamlAliases{"obstacles"};
 
-  std::string name;
-  std::string control_point;
-  int control_point_index = -1;
-  int rank = 0;
-  double physical_distance_m = 0.0;
-  double safety_distance_m = 0.35;   // the paper's minimum distance
-  double epsilon_m = 0.05;
-  double gain_per_s = 1.0;
-  bool estimate_rate = true;
-  double rate_filter_s = 0.1;
-  double max_approach_mps = 1.6;       // ISO 13855 walking speed
-  double max_approach_near_mps = 2.0;  // ISO 13855: a hand within 0.5 m
-  double near_distance_m = 0.5;
-  bool predict_approach = true;
+  #include "setik/tasks/fields/ObstacleTaskConfig.inc"  // members and fields() from schema/tasks/obstacle_task.yaml
 
   std::string taskName(const TaskSetup&) const;
   void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
@@ -64,40 +51,6 @@ struct ObstacleTaskConfig : TaskConfigBase<ObstacleTaskConfig, ObstacleTask, 1> 
                   std::vector<ObstacleTaskConfig>& out) const;
   int resolveControlPoint(std::span<const ControlPoint> points) const;  // throws when unknown
   static constexpr int kMaxRank = 63;  // bound of `rank` (the input holds ranks × points slots)
-  static constexpr auto fields() {
-    using C = ObstacleTaskConfig;
-    return std::tuple{
-        ownYaml(Field{"name", &C::name,
-                      "the task's name; empty = \"obstacle_\" + the control point's name, + \"_<rank>\" above rank 0 "
-                      "(YAML names every task so)"}
-                    .inYaml(kNotInYaml)),
-        ownYaml(Field{"control_point", &C::control_point,
-                      "the control point by name (ControllerConfig.control_points); empty = control_point_index "
-                      "(YAML: `control_points: [names]`, one task each; default every control point)"}
-                    .inYaml("control_points")),
-        ownYaml(Field{"control_point_index", &C::control_point_index,
-                      "the control point by index when control_point is empty"}
-                    .inYaml(kNotInYaml)),
-        ownYaml(Field{"rank", &C::rank,
-                      "which obstacle point of the control point, 0 = the nearest (the one perception gives), "
-                      "in [0, 63] (YAML: `rank: r`, or `points: k` for the ranks 0 … k−1)"}),
-        Field{"physical_distance_m", &C::physical_distance_m,
-              "σ_m: the clearance that must never be lost [m], >= 0"},
-        Field{"safety_distance_m", &C::safety_distance_m,
-              "σ_s: the clearance the task restores when inserted [m], > σ_m (the paper's minimum distance)"},
-        Field{"epsilon_m", &C::epsilon_m, "the activation band above σ_s [m], > 0"},
-        gainField(&C::gain_per_s),
-        Field{"estimate_rate", &C::estimate_rate,
-              "estimate ∂σ/∂t, how fast the obstacle itself approaches (false: a fixed set, as in the paper)"},
-        Field{"rate_filter_s", &C::rate_filter_s, "time constant of the ∂σ/∂t estimate's low-pass filter [s], > 0"},
-        Field{"max_approach_mps", &C::max_approach_mps,
-              "bound of |∂σ/∂t| [m/s], > 0 (ISO 13855 walking speed)"},
-        Field{"max_approach_near_mps", &C::max_approach_near_mps,
-              "the bound within near_distance_m [m/s], > 0 (ISO 13855: a reaching hand)"},
-        Field{"near_distance_m", &C::near_distance_m, "where the near bound applies [m]"},
-        Field{"predict_approach", &C::predict_approach,
-              "extrapolate σ from the depth frame's capture time to now at the approach rate"}};
-  }
 };
 
 // The name of a task without an explicit one: "obstacle_" + control point, "_<rank>" for rank > 0.

@@ -15,17 +15,7 @@ struct OrientationTaskConfig : TaskConfigBase<OrientationTaskConfig, Orientation
       "Orientation of a link frame, equality task (3 rows): the error is the angle-axis vector of R_d R_Eᵀ. "
       "Goal: a quaternion w, x, y, z.";
 
-  std::string name = "ee_orientation";
-  std::string link;
-  Eigen::Quaterniond R_B_desired = Eigen::Quaterniond::Identity();
-  double gain_per_s = 1.0;
-
-  static constexpr auto fields() {
-    using C = OrientationTaskConfig;
-    return std::tuple{nameField(&C::name), linkField(&C::link),
-                      Field{"R_B_desired", &C::R_B_desired, task_doc::kOrientationGoal}.inYaml("rotation"),
-                      gainField(&C::gain_per_s)};
-  }
+  #include "setik/tasks/fields/OrientationTaskConfig.inc"  // members and fields() from schema/tasks/orientation_task.yaml
 };
 
 // Angle-axis error vector e with exp([e]×) R_E = R_d, |e| ≤ π (base frame).

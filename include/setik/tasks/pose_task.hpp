@@ -14,25 +14,7 @@ struct PoseTaskConfig : TaskConfigBase<PoseTaskConfig, PoseTask, 6> {
   static constexpr std::string_view kSummary =
       "Position and orientation stacked, equality task (6 rows). Goal: x, y, z [m], w, qx, qy, qz.";
 
-  std::string name = "ee_pose";
-  std::string link;
-  Eigen::Vector3d p_link = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_B_desired = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond R_B_desired = Eigen::Quaterniond::Identity();
-  double gain_per_s = 1.0;
-  double orientation_gain_per_s = 1.0;
-
-  static constexpr auto fields() {
-    using C = PoseTaskConfig;
-    return std::tuple{
-        nameField(&C::name), linkField(&C::link),
-        Field{"p_link", &C::p_link, "origin of the task's frame in the link frame [m] (its axes: the link's)"}
-            .inYaml("offset"),
-        Field{"p_B_desired", &C::p_B_desired, "default position goal [m, base frame]"}.inYaml("target"),
-        Field{"R_B_desired", &C::R_B_desired, task_doc::kOrientationGoal}.inYaml("rotation"),
-        Field{"gain_per_s", &C::gain_per_s, "K of the position rows [1/s], > 0"},
-        Field{"orientation_gain_per_s", &C::orientation_gain_per_s, "K of the orientation rows [1/s], > 0"}};
-  }
+  #include "setik/tasks/fields/PoseTaskConfig.inc"  // members and fields() from schema/tasks/pose_task.yaml
 };
 
 class PoseTask : public Task {

@@ -21,31 +21,9 @@ struct PositionTaskConfig : TaskConfigBase<PositionTaskConfig, PositionTask, 3> 
   static constexpr std::string_view kSummary =
       "Position of a link point, equality task (3 rows): σ = p_B [m, base frame]. Goal: x, y, z [m, base frame].";
 
-  // The fields' meanings are in fields().
-  std::string name = "ee_position";
-  std::string link;
-  Eigen::Vector3d p_link = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_B_desired = Eigen::Vector3d::Zero();
-  double gain_per_s = 1.0;
-  // Goal shaping default: the Jaco² datasheet's maximum linear arm speed, 0.2 m/s, reached in 0.4 s.
-  double goal_max_speed_mps = 0.2;
-  double goal_max_accel_mps2 = 0.5;
+  #include "setik/tasks/fields/PositionTaskConfig.inc"  // members and fields() from schema/tasks/position_task.yaml
 
   void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
-  static constexpr auto fields() {
-    using C = PositionTaskConfig;
-    return std::tuple{
-        nameField(&C::name), linkField(&C::link),
-        Field{"p_link", &C::p_link, task_doc::kPoint}.inYaml("offset"),
-        Field{"p_B_desired", &C::p_B_desired,
-              "default goal [m, base frame], used while ControlInput gives the task no goal"}
-            .inYaml("target"),
-        gainField(&C::gain_per_s),
-        Field{"goal_max_speed_mps", &C::goal_max_speed_mps,
-              "goal shaping: the tracked point moves toward the goal at most this fast [m/s]; 0 = no shaping"},
-        Field{"goal_max_accel_mps2", &C::goal_max_accel_mps2,
-              "goal shaping: and accelerates and brakes at most this much [m/s²]; 0 = no shaping"}};
-  }
 };
 
 class PositionTask : public Task {

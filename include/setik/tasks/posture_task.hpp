@@ -11,23 +11,11 @@ struct PostureTaskConfig : TaskConfigBase<PostureTaskConfig, PostureTask, 0> {
   static constexpr std::string_view kSummary =
       "Joint posture, equality task (one row per joint): σ = q. Goal: q [rad|m].";
 
-  std::string name = "posture";
-  Eigen::VectorXd q_desired;
-  double gain_per_s = 1.0;
+  #include "setik/tasks/fields/PostureTaskConfig.inc"  // members and fields() from schema/tasks/posture_task.yaml
 
   int rows(const TaskSetup& setup) const { return setup.robot().dof(); }
   void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
   void readOwnYaml(detail::YamlReader& r, const TaskSetup& setup);  // q_desired: dof() values
-  static constexpr auto fields() {
-    using C = PostureTaskConfig;
-    return std::tuple{
-        nameField(&C::name),
-        ownYaml(Field{"q_desired", &C::q_desired,
-                      "default goal, one value per joint [rad|m]; empty = the middle of each joint's limits "
-                      "(0 for a joint without limits)"}
-                    .inYaml("q")),
-        gainField(&C::gain_per_s)};
-  }
 };
 
 class PostureTask : public Task {

@@ -4,7 +4,7 @@
 // `name`, built from the config and the robot. A config derives from
 // TaskConfigBase<itself, its task class, its rows> and declares only what differs (a derived
 // name, rows that depend on the robot, a task that needs more than the robot); its fields stay
-// its own members, listed once in its fields().
+// its own members, written with its fields() from its schema (schema/tasks/).
 //
 // The docs of the fields that many task types have, for their field lists. A task type's
 // header includes this one for all that its config and task need (Eigen, the field lists, Task).

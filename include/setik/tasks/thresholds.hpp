@@ -19,11 +19,7 @@ const char* toString(ZoneSide side);
 struct Thresholds {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 
-  double physical_lower = -kInf;  // σ_m
-  double safety_lower = -kInf;    // σ_s,l  (−inf: no lower side)
-  double safety_upper = kInf;     // σ_s,u  (+inf: no upper side)
-  double physical_upper = kInf;   // σ_M
-  double epsilon = 0.0;           // activation band width ε > 0 (same units as σ)
+  #include "setik/tasks/fields/Thresholds.inc"  // members and fields() from schema/tasks/thresholds.yaml
 
   bool hasLower() const { return safety_lower > -kInf; }
   bool hasUpper() const { return safety_upper < kInf; }
@@ -43,15 +39,6 @@ struct Thresholds {
   static Thresholds upperOnly(double safety, double physical, double epsilon);
   static Thresholds twoSided(double physical_lower, double safety_lower, double safety_upper,
                              double physical_upper, double epsilon);
-
-  static constexpr auto fields() {
-    using T = Thresholds;
-    return std::tuple{Field{"physical_lower", &T::physical_lower, "σ_m: the lower physical limit (−inf: none)"},
-                      Field{"safety_lower", &T::safety_lower, "σ_s,l: the lower safety threshold (−inf: no lower side)"},
-                      Field{"safety_upper", &T::safety_upper, "σ_s,u: the upper safety threshold (+inf: no upper side)"},
-                      Field{"physical_upper", &T::physical_upper, "σ_M: the upper physical limit (+inf: none)"},
-                      Field{"epsilon", &T::epsilon, "ε: the activation band inside the safety thresholds, > 0 (units of σ)"}};
-  }
 };
 
 }  // namespace setik

@@ -17,37 +17,12 @@ struct WallTaskConfig : TaskConfigBase<WallTaskConfig, WallTask, 1> {
       "(no `name`, `point`, `normal`).";
   static constexpr std::array<std::string_view, 1> kYamlAliases{"walls_box"};
 
-  std::string name = "wall";
-  std::string link;
-  Eigen::Vector3d p_link = Eigen::Vector3d::Zero();
-  Eigen::Vector3d normal_B = Eigen::Vector3d::UnitZ();
-  Eigen::Vector3d point_B = Eigen::Vector3d::Zero();
-  double physical_distance_m = 0.0;
-  double safety_distance_m = 0.05;
-  double epsilon_m = 0.05;
-  double gain_per_s = 1.0;
+  #include "setik/tasks/fields/WallTaskConfig.inc"  // members and fields() from schema/tasks/wall_task.yaml
 
   void validate(const TaskSetup& setup, const std::string& source, const std::string& field) const;
   // One YAML entry: a wall (name, point, normal), or the six walls of a box (walls_box: min, max).
   void expandYaml(detail::YamlReader& r, const TaskSetup& setup, std::string_view type,
                   std::vector<WallTaskConfig>& out) const;
-  static constexpr auto fields() {
-    using C = WallTaskConfig;
-    return std::tuple{
-        ownYaml(Field{"name", &C::name,
-                      "the task's name, not empty (walls_box names its walls wall_x_min, wall_x_max, …, wall_z_max)"}),
-        linkField(&C::link),
-        Field{"p_link", &C::p_link, "the guarded point in the link frame [m]"}.inYaml("offset"),
-        ownYaml(Field{"normal_B", &C::normal_B,
-                      "the plane's normal into the allowed side [base frame], not zero (normalised); YAML: required"}
-                    .inYaml("normal")),
-        ownYaml(Field{"point_B", &C::point_B, "a point of the plane [m, base frame]; YAML: required"}.inYaml("point")),
-        Field{"physical_distance_m", &C::physical_distance_m,
-              "σ_m: the point's signed distance to the plane that must never be crossed [m]"},
-        Field{"safety_distance_m", &C::safety_distance_m, "σ_s: the distance the task restores when inserted [m], > σ_m"},
-        Field{"epsilon_m", &C::epsilon_m, "the activation band above σ_s [m], > 0"},
-        gainField(&C::gain_per_s)};
-  }
 };
 
 class WallTask : public SetBasedTask {
