@@ -47,13 +47,15 @@ find_package(assimp REQUIRED)     # mesh files (STL, COLLADA, ...) referenced by
 # The members and field lists of the configuration and summary structs are written from
 # schema/ (scripts/generate_fields.py) into the build tree when CMake configures; a change to a
 # schema file or to the generator configures again, and only the changed files are rewritten.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# Debian's interpreter /usr/bin/python3 (with python3-yaml) runs it, as it runs the bindings:
+# another python3 may come first on PATH.
+set(SETIK_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the field generator, the bindings and their tests")
 set(SETIK_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/generated/include)
 file(GLOB_RECURSE SETIK_SCHEMAS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schema/*.yaml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   ${SETIK_SCHEMAS} ${PROJECT_SOURCE_DIR}/scripts/generate_fields.py)
 execute_process(
-  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/generate_fields.py
+  COMMAND ${SETIK_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/generate_fields.py
           ${PROJECT_SOURCE_DIR}/schema ${SETIK_GENERATED_INCLUDE}
   RESULT_VARIABLE setik_fields_result ERROR_VARIABLE setik_fields_error)
 if(NOT setik_fields_result EQUAL 0)
@@ -142,10 +144,8 @@ install(FILES ${PROJECT_BINARY_DIR}/setikConfig.cmake ${PROJECT_BINARY_DIR}/seti
 
 # ---------------------------------------------------------------- Python bindings
 # `import setik` (pybind11). On by default when pybind11 and the Python headers are found;
-# Debian's interpreter /usr/bin/python3 is the one built for and tested with (another python3
-# may come first on PATH). Sanitizer/fuzzer builds skip it: an instrumented extension cannot be
-# loaded into an uninstrumented interpreter.
-set(SETIK_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the bindings and their tests")
+# SETIK_PYTHON_EXECUTABLE (above) is the interpreter built for and tested with. Sanitizer/fuzzer
+# builds skip it: an instrumented extension cannot be loaded into an uninstrumented interpreter.
 set(setik_python_default OFF)
 set(setik_python_why "")
 if(SETIK_SANITIZE OR SETIK_BUILD_FUZZERS)

@@ -26,7 +26,10 @@ usage: generate_fields.py SCHEMA_DIR OUT_DIR
 import pathlib
 import sys
 
-import yaml
+try:
+    import yaml
+except ImportError:
+    sys.exit("generate_fields.py: PyYAML is missing: install python3-yaml (scripts/install-deps.sh does)")
 
 KEYS = {"type", "default", "init", "doc", "doc_expr", "key", "yaml", "own_yaml", "per_run", "field"}
 HELPERS = {"nameField", "linkField", "gainField"}

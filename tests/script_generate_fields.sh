@@ -5,6 +5,7 @@
 set -euo pipefail
 src=$1
 gen="$src/scripts/generate_fields.py"
+python3() { /usr/bin/python3 "$@"; }  # Debian's interpreter and its python3-yaml, as the build
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
