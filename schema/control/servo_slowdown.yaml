@@ -1,5 +1,5 @@
 # The fields of the structs of setik/control/servo_slowdown.hpp: scripts/generate_fields.py writes each
-# struct's members and fields() from them (its documentation says what each key means).
+# struct's members and fields() from them (the script's docstring says what each key means).
 
 ServoSlowdownConfig:
   collision_check:

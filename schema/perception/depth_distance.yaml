@@ -1,5 +1,5 @@
 # The fields of the structs of setik/perception/depth_distance.hpp: scripts/generate_fields.py writes each
-# struct's members and fields() from them (its documentation says what each key means).
+# struct's members and fields() from them (the script's docstring says what each key means).
 
 DepthDistanceOptions:
   rho_m:
@@ -14,7 +14,7 @@ DepthDistanceOptions:
     type: double
     default: std::numeric_limits<double>::infinity()
     doc: "depths above this are invalid [m]"
-  # see above
+  # the shadow rule: see the comment at the top of setik/perception/depth_distance.hpp
   shadows_from_any_depth:
     type: bool
     default: true

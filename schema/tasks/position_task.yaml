@@ -1,8 +1,7 @@
 # The fields of the structs of setik/tasks/position_task.hpp: scripts/generate_fields.py writes each
-# struct's members and fields() from them (its documentation says what each key means).
+# struct's members and fields() from them (the script's docstring says what each key means).
 
 PositionTaskConfig:
-  # The fields' meanings are in fields().
   name:
     type: std::string
     default: '"ee_position"'
