@@ -125,7 +125,10 @@ install(TARGETS setik EXPORT setikTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/setik ${SETIK_GENERATED_INCLUDE}/setik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The SIMD wrappers (simd_*.hpp, not simd.hpp) serve the library's own kernels, built with their
+# own instruction-set flags: not installed.
+install(DIRECTORY include/setik ${SETIK_GENERATED_INCLUDE}/setik DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  PATTERN "simd_*.hpp" EXCLUDE)
 # Data shipped with setik (robots, scenarios, plotting scripts); a directory that is absent from
 # the checkout (e.g. not written yet) is skipped rather than failing the install.
 foreach(data_dir robots scenarios python)

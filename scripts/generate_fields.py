@@ -54,6 +54,9 @@ def field_entry(member, spec, where):
     if "field" in spec:
         if spec["field"] not in HELPERS:
             raise SchemaError(f"{where}.field: must be one of {sorted(HELPERS)}, not {spec['field']!r}")
+        own = sorted(set(spec) & {"doc", "doc_expr", "key", "yaml", "own_yaml", "per_run"})
+        if own:
+            raise SchemaError(f"{where}: {own[0]} does not go with field (the shared entry has its own)")
         return f"{spec['field']}(&C::{member})"
     if ("doc" in spec) == ("doc_expr" in spec):
         raise SchemaError(f"{where}: needs exactly one of doc and doc_expr")

@@ -10,32 +10,32 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 # Each struct of schema/<area>/<header>.yaml includes its generated file in its own body, in
-# include/setik/<area>/<header>.hpp; and every generated file is one of a schema's structs.
+# include/setik/<area>/<header>.hpp.
 python3 "$gen" "$src/schema" "$tmp/out"
-count=0
-while IFS= read -r schema; do
-  rel=${schema#"$src/schema/"}
-  area=$(dirname "$rel") header="$src/include/setik/${rel%.yaml}.hpp"
-  [[ -f $header ]] || { echo "FAIL: schema/$rel has no header include/setik/${rel%.yaml}.hpp"; exit 1; }
-  for inc in "$tmp/out/setik/$area/fields/"*.inc; do
-    grep -q "^// Generated from schema/$rel " "$inc" || continue
-    name=$(basename "$inc" .inc)
-    python3 - "$header" "$name" "setik/$area/fields/$name.inc" <<'PY' || exit 1
-import re, sys
-text, name, inc = open(sys.argv[1]).read(), sys.argv[2], sys.argv[3]
-m = re.search(r"\n(?:struct|class) " + name + r"\b[^;{]*\{", text)
-if not m:
-    sys.exit(f"FAIL: {sys.argv[1]} defines no struct {name}")
-depth, i = 1, m.end()
-while depth:
-    depth += {"{": 1, "}": -1}.get(text[i], 0)
-    i += 1
-if f'#include "{inc}"' not in text[m.end():i]:
-    sys.exit(f"FAIL: struct {name} of {sys.argv[1]} does not include {inc} in its body")
+count=$(python3 - "$src" "$tmp/out" <<'PY'
+import pathlib, re, sys
+src, out = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
+count = 0
+for inc in sorted(out.rglob("fields/*.inc")):
+    schema = re.match(r"// Generated from schema/(\S+)\.yaml ", inc.read_text()).group(1)
+    header = src / "include" / "setik" / f"{schema}.hpp"
+    if not header.is_file():
+        sys.exit(f"FAIL: schema/{schema}.yaml has no header {header}")
+    text, name = header.read_text(), inc.stem
+    m = re.search(r"\n(?:struct|class) " + name + r"\b[^;{]*\{", text)
+    if not m:
+        sys.exit(f"FAIL: {header} defines no struct {name}")
+    depth, i = 1, m.end()
+    while depth:
+        depth += {"{": 1, "}": -1}.get(text[i], 0)
+        i += 1
+    included = f'#include "{inc.relative_to(out).as_posix()}"'
+    if included not in text[m.end():i]:
+        sys.exit(f"FAIL: struct {name} of {header} does not have {included} in its body")
+    count += 1
+print(count)
 PY
-    count=$((count + 1))
-  done
-done < <(find "$src/schema" -name '*.yaml' | sort)
+) || { echo "$count"; exit 1; }
 (( count > 30 )) || { echo "FAIL: only $count structs checked"; exit 1; }
 
 # Bad schemas: the configure step stops with the file, the struct and the field.
@@ -71,6 +71,10 @@ refused "bad helper" "S.a.field: must be one of" <<'Y'
 S:
   a: {type: double, field: gainFeild}
 Y
+refused "helper with a doc" "S.a: doc does not go with field" <<'Y'
+S:
+  a: {type: double, field: gainField, doc: "x"}
+Y
 refused "default and init" "S.a: default and init exclude each other" <<'Y'
 S:
   a: {type: double, default: 1.0, init: "{1.0}", doc: "x"}
@@ -86,4 +90,4 @@ refused "bad YAML" "schema/control/x.yaml: not valid YAML" <<'Y'
 S:
   a: {type: double, doc: "x"
 Y
-echo "the $count schema structs are included by their headers; 10 bad schemas refused"
+echo "the $count schema structs are included by their headers; 11 bad schemas refused"

@@ -11,8 +11,4 @@ if ! diff -u "$src/docs/reference.md" "$tmp/reference.md"; then
   echo "FAIL: docs/reference.md is out of date; regenerate it: setik reference > docs/reference.md"
   exit 1
 fi
-# Every key the safety section's reader accepts has its row (the reader and the page agree).
-for key in perception_timeout_s jump_abs_rad stop_on_unknown pushed_tolerance max_lost_fraction; do
-  grep -q "^| \`$key\` |" "$tmp/reference.md" || { echo "FAIL: no row for $key"; exit 1; }
-done
 echo "docs/reference.md matches the code"

@@ -55,9 +55,9 @@ template <class T, class M>
 Field(const char*, M T::*, const char*, bool) -> Field<T, M>;
 
 // A field that the struct's own YAML reading reads (a key with rules of its own: a choice of
-// spellings, a size given by the robot, several tasks from one entry), or that YAML does not
-// have at all (yaml_key kNotInYaml): the reading derived from the list (readFields) leaves it
-// alone; the Python attributes, JSON and the tables take it as any other field.
+// spellings, a size given by the robot, several tasks from one entry): the reading derived from
+// the list (readFields) leaves it alone, as it leaves a field that YAML does not have at all
+// (yaml_key kNotInYaml); the Python attributes, JSON and the tables take both as any other field.
 template <class T, class M>
 struct OwnYamlField : Field<T, M> {};
 template <class T, class M>
@@ -86,11 +86,13 @@ constexpr void forEachField(F&& f) {
   std::apply([&f](const auto&... field) { (f(field), ...); }, T::fields());
 }
 
-// f(field) for each field of T that the reading derived from the list reads (not ownYaml ones).
+// f(field) for each field of T that the reading derived from the list reads (not the ownYaml
+// ones, nor those not in YAML).
 template <HasFields T, class F>
 constexpr void forEachYamlField(F&& f) {
   forEachField<T>([&f](const auto& field) {
-    if constexpr (!kIsOwnYaml<std::remove_cvref_t<decltype(field)>>) f(field);
+    if constexpr (!kIsOwnYaml<std::remove_cvref_t<decltype(field)>>)
+      if (field.yamlKey() != kNotInYaml) f(field);
   });
 }
 

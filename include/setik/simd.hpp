@@ -1,6 +1,7 @@
 #pragma once
 // The x86 vector instruction set setik's inner loops use (ray casting of cylinders and boxes,
-// the depth-space distance scan). The results do not depend on it: every level performs the
+// the self-filter's per-pixel test, the depth-space distance scan, the occlusion map's pixel
+// classification and pyramid). The results do not depend on it: every level performs the
 // same IEEE operations in the same order, only more pixels at a time, so images and distances
 // are bit-identical across levels (the tests compare them). By default the widest level the
 // CPU supports is used; the environment variable SETIK_SIMD=sse2|avx|avx512 (read once, at the

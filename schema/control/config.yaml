@@ -11,7 +11,6 @@ ControllerConfig:
     type: std::string
     default: '"controller config"'
     yaml: "-"
-    own_yaml: true
     doc: "named first in every validation error (read: the file's name)"
   # [rad/s|m/s] per joint; empty = the URDF's
   # (must be finite and > 0)

@@ -23,28 +23,24 @@ SolverConfig:
     type: double
     default: 1e-9
     yaml: "-"
-    own_yaml: true
     doc: "relative tolerance of row independence in the projectors and of the damped inverse, in (0, 1e-2)"
   # ‖q̇‖_max in σ* [rad/s]; 0 = ‖velocity limits‖
   max_joint_velocity_norm_rad_s:
     type: double
     default: 0.0
     yaml: "-"
-    own_yaml: true
     doc: "‖q̇‖_max of the damping [rad/s], >= 0; 0 = the norm of the velocity limits"
   # above: Exhaustive falls back to Bounded
   exhaustive_max_zone_tasks:
     type: int
     default: 16
     yaml: "-"
-    own_yaml: true
     doc: "above this many zone tasks Exhaustive falls back to Bounded, in [0, 24]"
   # Bounded starts from the previous inserted set
   warm_start:
     type: bool
     default: true
     yaml: "-"
-    own_yaml: true
     doc: "Bounded starts from the previous cycle's inserted set"
   # how velocity (and position) limits are met
   limits:
@@ -103,5 +99,4 @@ SolverConfig:
     type: double
     default: 1e-12
     yaml: "-"
-    own_yaml: true
     doc: "tolerance of the validity rule [σ units/s], >= 0"

@@ -13,7 +13,6 @@ JointLimitTaskConfig:
     type: int
     default: "-1"
     yaml: "-"
-    own_yaml: true
     doc: "the joint by its index in q (0-based) when `joint` is empty"
   safety_margin_rad:
     type: double

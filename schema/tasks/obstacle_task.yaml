@@ -5,7 +5,6 @@ ObstacleTaskConfig:
   name:
     type: std::string
     yaml: "-"
-    own_yaml: true
     doc: "the task's name; empty = \"obstacle_\" + the control point's name, + \"_<rank>\" above rank 0 (YAML names every task so)"
   control_point:
     type: std::string
@@ -16,7 +15,6 @@ ObstacleTaskConfig:
     type: int
     default: "-1"
     yaml: "-"
-    own_yaml: true
     doc: "the control point by index when control_point is empty"
   rank:
     type: int

@@ -14,23 +14,18 @@ namespace setik {
 
 namespace {
 using perception_detail::DepthBounds;
+using perception_detail::DistanceKernels;
 using perception_detail::PixelCounts;
 using perception_detail::ScanRect;
-
-struct DistanceKernels {
-  PixelCounts (*count)(const float*, const float*, std::size_t, int, const DepthBounds&, int, int);
-  PixelCounts (*scan)(const ScanRect&, const DepthBounds&, int, int, float);
-  void (*summarize)(const float*, const float*, std::size_t, int, int, const DepthBounds&, DepthTiles::Summary*);
-};
 
 // The widest loops of `level` this build has.
 DistanceKernels distanceKernels([[maybe_unused]] SimdLevel level) {
   namespace pd = perception_detail;
 #if defined(SETIK_X86_DISPATCH)
-  if (level == SimdLevel::Avx512) return {pd::countRectAvx512, pd::scanRectAvx512, pd::summarizeTilesAvx512};
-  if (level == SimdLevel::Avx) return {pd::countRectAvx, pd::scanRectAvx, pd::summarizeTilesAvx};
+  if (level == SimdLevel::Avx512) return pd::distanceKernelsAvx512();
+  if (level == SimdLevel::Avx) return pd::distanceKernelsAvx();
 #endif
-  return {pd::countRect<pd::BaselineOps>, pd::scanRect<pd::BaselineOps>, pd::summarizeTiles<pd::BaselineOps>};
+  return pd::distanceKernelsOf<pd::BaselineOps>();
 }
 }  // namespace
 

@@ -49,31 +49,18 @@ struct ScanRect {
   float (*consider)(void* ctx, int u, int r);
   void* ctx;
 };
-PixelCounts countRectAvx(const float* d, const float* x, std::size_t stride, int rows, const DepthBounds& b, int ua,
-                         int ub);
-PixelCounts countRectAvx512(const float* d, const float* x, std::size_t stride, int rows, const DepthBounds& b, int ua,
-                            int ub);
-PixelCounts scanRectAvx(const ScanRect& rect, const DepthBounds& b, int ua, int ub, float thr);
-PixelCounts scanRectAvx512(const ScanRect& rect, const DepthBounds& b, int ua, int ub, float thr);
-void summarizeTilesAvx(const float* d, const float* x, std::size_t stride, int cols, int rows, const DepthBounds& b,
-                       DepthTiles::Summary* out);
-void summarizeTilesAvx512(const float* d, const float* x, std::size_t stride, int cols, int rows,
-                          const DepthBounds& b, DepthTiles::Summary* out);
-
-// Defines the three loops above of one instruction set (countRect##Level, ...) as those of its
-// float lanes Ops, in the file compiled for it (kernels_avx*.cpp).
-#define SETIK_DISTANCE_KERNELS(Level, Ops)                                                                    \
-  PixelCounts countRect##Level(const float* d, const float* x, std::size_t stride, int rows, const DepthBounds& b, \
-                               int ua, int ub) {                                                              \
-    return countRect<Ops>(d, x, stride, rows, b, ua, ub);                                                     \
-  }                                                                                                           \
-  PixelCounts scanRect##Level(const ScanRect& rect, const DepthBounds& b, int ua, int ub, float thr) {        \
-    return scanRect<Ops>(rect, b, ua, ub, thr);                                                               \
-  }                                                                                                           \
-  void summarizeTiles##Level(const float* d, const float* x, std::size_t stride, int cols, int rows,          \
-                             const DepthBounds& b, DepthTiles::Summary* out) {                                \
-    summarizeTiles<Ops>(d, x, stride, cols, rows, b, out);                                                    \
-  }
+// The three loops of one instruction set: distanceKernelsOf<Ops>() for the float lanes Ops;
+// distanceKernelsAvx() and distanceKernelsAvx512() are defined in the files compiled for those
+// instruction sets (kernels_avx*.cpp).
+struct DistanceKernels {
+  PixelCounts (*count)(const float* d, const float* x, std::size_t stride, int rows, const DepthBounds& b, int ua,
+                       int ub);
+  PixelCounts (*scan)(const ScanRect& rect, const DepthBounds& b, int ua, int ub, float thr);
+  void (*summarize)(const float* d, const float* x, std::size_t stride, int cols, int rows, const DepthBounds& b,
+                    DepthTiles::Summary* out);
+};
+DistanceKernels distanceKernelsAvx();
+DistanceKernels distanceKernelsAvx512();
 
 namespace {
 
@@ -232,6 +219,11 @@ void summarizeTiles(const float* d, const float* x, std::size_t stride, int cols
                     DepthTiles::Summary* out) {
   if (x) summarizeTilesWith<Ops, true>(d, x, stride, cols, rows, b, out);
   else summarizeTilesWith<Ops, false>(d, x, stride, cols, rows, b, out);
+}
+
+template <class Ops>
+DistanceKernels distanceKernelsOf() {
+  return {countRect<Ops>, scanRect<Ops>, summarizeTiles<Ops>};
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 
 #if defined(__AVX__)
 namespace setik::perception_detail {
-SETIK_DISTANCE_KERNELS(Avx, simd::Avx<float>)
+DistanceKernels distanceKernelsAvx() { return distanceKernelsOf<simd::Avx<float>>(); }
 
 int filterRunAvx(const float* in, const float* virt, float* out, std::uint8_t* mask, float t, int ua, int ub) {
   return filterRun<simd::Avx<float>>(in, virt, out, mask, t, ua, ub);
@@ -17,6 +17,6 @@ int filterRunAvx(const float* in, const float* virt, float* out, std::uint8_t* m
 }  // namespace setik::perception_detail
 
 namespace setik::occlusion_detail {
-SETIK_OCCLUSION_KERNELS(Avx, simd::Avx<float>)
+OcclusionKernels occlusionKernelsAvx() { return occlusionKernelsOf<simd::Avx<float>>(); }
 }  // namespace setik::occlusion_detail
 #endif

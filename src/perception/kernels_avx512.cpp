@@ -9,7 +9,7 @@
 
 #if defined(__AVX512F__)
 namespace setik::perception_detail {
-SETIK_DISTANCE_KERNELS(Avx512, simd::Avx512<float>)
+DistanceKernels distanceKernelsAvx512() { return distanceKernelsOf<simd::Avx512<float>>(); }
 
 int filterRunAvx512(const float* in, const float* virt, float* out, std::uint8_t* mask, float t, int ua, int ub) {
   return filterRun<simd::Avx512<float>>(in, virt, out, mask, t, ua, ub);
@@ -17,6 +17,6 @@ int filterRunAvx512(const float* in, const float* virt, float* out, std::uint8_t
 }  // namespace setik::perception_detail
 
 namespace setik::occlusion_detail {
-SETIK_OCCLUSION_KERNELS(Avx512, simd::Avx512<float>)
+OcclusionKernels occlusionKernelsAvx512() { return occlusionKernelsOf<simd::Avx512<float>>(); }
 }  // namespace setik::occlusion_detail
 #endif

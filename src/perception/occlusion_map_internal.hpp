@@ -55,30 +55,16 @@ using ClassifyGroupsFn = std::size_t (*)(const float* depth, const std::uint8_t*
                                          const std::uint8_t* edge, std::size_t pixels, float lo, float hi, float tol0,
                                          float tol1, float* md, float* st, std::uint8_t* raw_fg, std::uint8_t* rb0);
 
-// Defines the three SIMD parts above of one instruction set (min4Groups##Level, ...) as those of
-// its float lanes Ops, in the file compiled for it (kernels_avx*.cpp).
-#define SETIK_OCCLUSION_KERNELS(Level, Ops)                                                                       \
-  int min4Groups##Level(const float* a, const float* b, const float* c, const float* d, float* out, int n) {     \
-    return min4Groups<Ops>(a, b, c, d, out, n);                                                                   \
-  }                                                                                                               \
-  int edgeGroups##Level(const float* d, std::uint8_t* edge, int w, float lo, float hi, float tol0, float tol1) { \
-    return edgeGroups<Ops>(d, edge, w, lo, hi, tol0, tol1);                                                       \
-  }                                                                                                               \
-  std::size_t classifyGroups##Level(const float* depth, const std::uint8_t* robot_px, const float* arm_depth,     \
-                                    const std::uint8_t* edge, std::size_t pixels, float lo, float hi, float tol0, \
-                                    float tol1, float* md, float* st, std::uint8_t* raw_fg, std::uint8_t* rb0) {  \
-    return classifyGroups<Ops>(depth, robot_px, arm_depth, edge, pixels, lo, hi, tol0, tol1, md, st, raw_fg, rb0); \
-  }
-int min4GroupsAvx(const float* a, const float* b, const float* c, const float* d, float* out, int n);
-int min4GroupsAvx512(const float* a, const float* b, const float* c, const float* d, float* out, int n);
-int edgeGroupsAvx(const float* d, std::uint8_t* edge, int w, float lo, float hi, float tol0, float tol1);
-int edgeGroupsAvx512(const float* d, std::uint8_t* edge, int w, float lo, float hi, float tol0, float tol1);
-std::size_t classifyGroupsAvx(const float* depth, const std::uint8_t* robot_px, const float* arm_depth,
-                              const std::uint8_t* edge, std::size_t pixels, float lo, float hi, float tol0, float tol1,
-                              float* md, float* st, std::uint8_t* raw_fg, std::uint8_t* rb0);
-std::size_t classifyGroupsAvx512(const float* depth, const std::uint8_t* robot_px, const float* arm_depth,
-                                 const std::uint8_t* edge, std::size_t pixels, float lo, float hi, float tol0,
-                                 float tol1, float* md, float* st, std::uint8_t* raw_fg, std::uint8_t* rb0);
+// The three SIMD parts of one instruction set: occlusionKernelsOf<Ops>() for the float lanes
+// Ops; occlusionKernelsAvx() and occlusionKernelsAvx512() are defined in the files compiled for
+// those instruction sets (kernels_avx*.cpp).
+struct OcclusionKernels {
+  Min4Fn min4;
+  EdgeGroupsFn edges;
+  ClassifyGroupsFn classify;
+};
+OcclusionKernels occlusionKernelsAvx();
+OcclusionKernels occlusionKernelsAvx512();
 
 namespace {
 
@@ -142,6 +128,11 @@ std::size_t classifyGroups(const float* depth, const std::uint8_t* robot_px, con
     Ops::storeMask(raw_fg + p0, fg, N, 1);
   }
   return p0;
+}
+
+template <class Ops>
+OcclusionKernels occlusionKernelsOf() {
+  return {min4Groups<Ops>, edgeGroups<Ops>, classifyGroups<Ops>};
 }
 
 }  // namespace

@@ -13,21 +13,14 @@
 namespace setik::occlusion_detail {
 
 namespace {
-struct OcclusionKernels {
-  Min4Fn min4;
-  EdgeGroupsFn edges;
-  ClassifyGroupsFn classify;
-};
-
 // The SIMD parts of `level` this build has (none: the scalar loops do every pixel).
 OcclusionKernels occlusionKernels([[maybe_unused]] SimdLevel level) {
 #if defined(SETIK_X86_DISPATCH)
-  if (level == SimdLevel::Avx512) return {min4GroupsAvx512, edgeGroupsAvx512, classifyGroupsAvx512};
-  if (level == SimdLevel::Avx) return {min4GroupsAvx, edgeGroupsAvx, classifyGroupsAvx};
+  if (level == SimdLevel::Avx512) return occlusionKernelsAvx512();
+  if (level == SimdLevel::Avx) return occlusionKernelsAvx();
 #endif
 #if defined(__SSE2__)
-  using Ops = simd::Sse2<float>;
-  return {min4Groups<Ops>, edgeGroups<Ops>, classifyGroups<Ops>};
+  return occlusionKernelsOf<simd::Sse2<float>>();
 #else
   return {[](const float*, const float*, const float*, const float*, float*, int) { return 0; },
           [](const float*, std::uint8_t*, int, float, float, float, float) { return 1; },  // from column 1

@@ -57,10 +57,10 @@ class LogView {
     dt_ = rows_ > 1 ? (log.at(static_cast<std::size_t>(rows_ - 1), t) - t0_) / static_cast<double>(rows_ - 1)
                     : fallback_dt;
     if (!std::isfinite(t0_) || !(dt_ > 0.0) || !std::isfinite(dt_))
-      throw Error(kSource, "t_s", "must be finite and increasing");
+      throw Error(kSource, std::string(log_column::kTime), "must be finite and increasing");
     for (long i = 0; i < rows_; ++i)
       if (!(std::abs(time(i) - at(i, t)) <= 1e-6 + 1e-3 * dt_))
-        throw Error(kSource, "t_s", "rows are not evenly spaced in time (row " + std::to_string(i) + ")");
+        throw Error(kSource, std::string(log_column::kTime), "rows are not evenly spaced in time (row " + std::to_string(i) + ")");
   }
   int column(std::string_view name) const { return log_.column(name); }
   int required(std::string_view name) const {

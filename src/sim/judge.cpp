@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "setik/error.hpp"
 #include "setik/numeric.hpp"
@@ -35,21 +34,26 @@ Judge::Judge(const Scenario& sc, const Controller& ctrl, RunSummary& summary)
       if (const auto* w = std::get_if<WallTaskConfig>(&tc)) {
         const int link = w->link.empty() ? sc.model->numLinks() - 1 : sc.model->linkIndex(w->link);
         walls_.push_back({link, w->p_link, w->normal_B.normalized(), w->point_B});
-        summary.walls.push_back({w->name, kInf});
+        summary.walls.push_back({.name = w->name, .min_signed_distance_m = kInf});
       }
   p_B_cp_.assign(cps.size(), Eigen::Vector3d::Zero());
   true_m_.assign(cps.size(), kInf);
   const Eigen::VectorXd qdot_max = sc.controller.resolvedVelocityLimits(*sc.model);
   for (int j = 0; j < sc.model->dof(); ++j) {
     const auto& joint = sc.model->joint(j);
-    summary.joints.push_back({joint.name, kInf, -kInf, joint.lower, joint.upper, qdot_max[j]});
+    summary.joints.push_back({.name = joint.name,
+                              .min_rad = kInf,
+                              .max_rad = -kInf,
+                              .lower_limit_rad = joint.lower,
+                              .upper_limit_rad = joint.upper,
+                              .velocity_limit_rad_s = qdot_max[j]});
   }
   for (std::size_t i = 0; i < cps.size(); ++i) {
     ControlPointSummary c;
     c.name = cps[i].name;
     c.min_distance_m = kInf;
     c.min_true_distance_m = kInf;
-    c.safety_threshold_m = std::numeric_limits<double>::quiet_NaN();
+    c.safety_threshold_m = kNaN;
     for (int k = 0; k < ctrl.numTasks(); ++k)
       if (const auto* ob = dynamic_cast<const ObstacleTask*>(&ctrl.task(k));
           ob && ob->controlPoint() == static_cast<int>(i) && ob->rank() == 0)  // the nearest point's task
@@ -93,7 +97,7 @@ void Judge::judgeArm(const Kinematics& kin, const ControlOutput& out, RunSummary
 void Judge::observeMeasured(double t_s, double dt_s, const Kinematics& kin, const ControlOutput& out,
                             RunSummary& summary) {
   judgeArm(kin, out, summary);
-  std::fill(true_m_.begin(), true_m_.end(), std::numeric_limits<double>::quiet_NaN());
+  std::fill(true_m_.begin(), true_m_.end(), kNaN);
   if (sc_.safety.enabled) summary.safety.add(t_s, dt_s, out.safety);
 }
 

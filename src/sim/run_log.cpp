@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 #include "setik/error.hpp"
+#include "setik/numeric.hpp"
 
 namespace setik::sim {
 
@@ -23,7 +23,7 @@ int RunLog::column(std::string_view name) const {
 
 double* RunLog::appendRow() {
   const std::size_t start = data_.size();
-  data_.resize(start + columns_.size(), std::numeric_limits<double>::quiet_NaN());
+  data_.resize(start + columns_.size(), kNaN);
   return data_.data() + start;
 }
 

@@ -227,7 +227,10 @@ struct SimulationRun::Impl {
     summary.waypoints.clear();
     if (const GoalTracker* g = loop.waypoints())
       for (const auto& v : g->visits())
-        summary.waypoints.push_back({v.target_B, v.reached_at_s, v.final_error_m, v.started_at_s});
+        summary.waypoints.push_back({.target = v.target_B,
+                                     .reached_at_s = v.reached_at_s,
+                                     .final_error_m = v.final_error_m,
+                                     .started_at_s = v.started_at_s});
     summary.solver_time_us = Stats::of({recorder.solverTimesUs().begin(), recorder.solverTimesUs().end()});
     summary.perception_time_ms = Stats::of(perception_ms);
     summary.render_time_ms = Stats::of(render_ms);

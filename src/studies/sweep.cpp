@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <mutex>
 #include <numbers>
 #include <random>
@@ -205,7 +204,7 @@ void SweepResult::summarize() {
   violations = breached = non_finite = 0;
   judge = JudgeSummary{};
   min_distance_m = min_true_distance_m = kInf;
-  first_violation_speed_mps = std::numeric_limits<double>::quiet_NaN();
+  first_violation_speed_mps = kNaN;
   JudgeSummary& sum = judge;
   sum.min_separation_m = sum.min_object_separation_m = kInf;
   for (const auto& r : per_run) {

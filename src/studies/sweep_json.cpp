@@ -1,7 +1,6 @@
 // sweep.json: SweepResult::toJson and its reader sweepResultFromJson. Every field of a per-run
 // record is written, and read back exactly (nlohmann writes the shortest text that parses back
 // to the same double), so a merge of shard files reproduces the whole sweep's records.
-#include <cstdint>
 #include <nlohmann/json.hpp>
 
 #include "setik/error.hpp"

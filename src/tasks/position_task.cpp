@@ -4,9 +4,7 @@
 
 namespace setik {
 
-void PositionTaskConfig::validate(const TaskSetup& setup, const std::string& source,
-                                  const std::string& field) const {
-  detail::validateFields(*this, setup, source, field);
+void PositionTaskConfig::validate(const TaskSetup&, const std::string& source, const std::string& field) const {
   for (auto [v, member] : {std::pair{goal_max_speed_mps, "goal_max_speed_mps"}, {goal_max_accel_mps2, "goal_max_accel_mps2"}})
     if (!std::isfinite(v) || v < 0.0)
       throw Error(source, detail::sub(field, member), "must be finite and >= 0 (0 = no goal shaping), got " + detail::num(v));

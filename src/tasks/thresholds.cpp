@@ -1,7 +1,6 @@
 #include "setik/tasks/thresholds.hpp"
 
 #include <cmath>
-#include <iterator>
 #include <sstream>
 
 #include "setik/error.hpp"
@@ -9,9 +8,12 @@
 namespace setik {
 
 const char* toString(ZoneSide side) {
-  static constexpr const char* kNames[] = {"none", "lower", "upper"};  // in ZoneSide's order
-  const auto i = static_cast<std::size_t>(side);
-  return i < std::size(kNames) ? kNames[i] : "?";
+  switch (side) {  // a switch, so that -Wswitch names a new side without its name
+    case ZoneSide::None: return "none";
+    case ZoneSide::Lower: return "lower";
+    case ZoneSide::Upper: return "upper";
+  }
+  return "?";
 }
 
 ZoneSide Thresholds::zone(double sigma) const {
@@ -50,17 +52,23 @@ void Thresholds::validate(const std::string& source, const std::string& field) c
                         " > safety_upper - epsilon = " + num(activationUpper()));
 }
 
+// Designated initializers: the member order comes from schema/tasks/thresholds.yaml, and a
+// reordered schema must not swap thresholds silently.
 Thresholds Thresholds::lowerOnly(double physical, double safety, double epsilon) {
-  return {physical, safety, kInf, kInf, epsilon};
+  return {.physical_lower = physical, .safety_lower = safety, .epsilon = epsilon};
 }
 
 Thresholds Thresholds::upperOnly(double safety, double physical, double epsilon) {
-  return {-kInf, -kInf, safety, physical, epsilon};
+  return {.safety_upper = safety, .physical_upper = physical, .epsilon = epsilon};
 }
 
 Thresholds Thresholds::twoSided(double physical_lower, double safety_lower, double safety_upper,
                                 double physical_upper, double epsilon) {
-  return {physical_lower, safety_lower, safety_upper, physical_upper, epsilon};
+  return {.physical_lower = physical_lower,
+          .safety_lower = safety_lower,
+          .safety_upper = safety_upper,
+          .physical_upper = physical_upper,
+          .epsilon = epsilon};
 }
 
 }  // namespace setik

@@ -15,6 +15,7 @@
 #include "setik/control/safety_supervisor.hpp"
 #include "setik/tasks/joint_limit_task.hpp"
 #include "setik/error.hpp"
+#include "support/bad_input.hpp"
 
 namespace setik {
 namespace {
@@ -673,13 +674,9 @@ TEST(SafetySupervisor, ASafetyTaskPushedPastItsThresholdByAHigherOneStops) {
 TEST(SafetySupervisor, ConfigValidationNamesTheField) {
   SafetyConfig c;
   c.perception_timeout_s = 0;
-  try {
-    c.validate("my.yaml");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("my.yaml"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("perception_timeout_s"), std::string::npos);
-  }
+  const std::string e = test_support::errorOf([&] { c.validate("my.yaml"); });
+  EXPECT_NE(e.find("my.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("perception_timeout_s"), std::string::npos) << e;
   c = {};
   c.max_deceleration_rad_s2 = kNaN;
   EXPECT_THROW(c.validate(), Error);

@@ -3,12 +3,12 @@
 // YAML and JSON documents and their expected values and errors.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "setik/control/safety_supervisor.hpp"
 #include "setik/fields.hpp"
 #include "setik/yaml/field_json.hpp"
 #include "setik/yaml/field_yaml.hpp"
@@ -97,29 +97,6 @@ TEST(FieldYaml, ErrorsNameTheFileTheKeyPathAndTheReason) {
     detail::readFields(r, o);
   });
   EXPECT_NE(nested.find("section.inner.colour"), std::string::npos) << nested;
-}
-
-TEST(FieldYaml, TheSafetySectionReadsEveryListedKey) {
-  // Each key of SafetyConfig's list, set to a value other than its default, is read into its
-  // member (the list and the members agree, whatever their order).
-  SafetyConfig c;
-  std::string text;
-  int k = 0;
-  forEachField<SafetyConfig>([&](const auto& f) {
-    using M = std::remove_cvref_t<decltype(c.*(f.member))>;
-    if constexpr (std::is_same_v<M, bool>) text += std::string(f.key) + ": " + (c.*(f.member) ? "false" : "true") + "\n";
-    else text += std::string(f.key) + ": " + std::to_string(0.5 + ++k) + "\n";
-  });
-  auto r = reader(text);
-  detail::readFields(r, c);
-  r.finish();
-  const SafetyConfig d;
-  k = 0;
-  forEachField<SafetyConfig>([&](const auto& f) {
-    using M = std::remove_cvref_t<decltype(c.*(f.member))>;
-    if constexpr (std::is_same_v<M, bool>) EXPECT_NE(c.*(f.member), d.*(f.member)) << f.key;
-    else EXPECT_DOUBLE_EQ(c.*(f.member), 0.5 + ++k) << f.key;
-  });
 }
 
 TEST(FieldJson, WritesAndReadsBackEveryField) {

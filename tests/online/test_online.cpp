@@ -6,16 +6,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <string>
+#include <type_traits>
 
 #include "control_fixtures.hpp"
 #include "setik/error.hpp"
+#include "setik/fields.hpp"
 #include "setik/online/control_loop.hpp"
 #include "setik/online/joint_state_history.hpp"
 #include "setik/online/live_perception.hpp"
 #include "setik/online/online_config.hpp"
+#include "setik/online/section_yaml.hpp"
 #include "setik/render/depth_renderer.hpp"
 #include "support/perception_scene.hpp"
 
@@ -174,6 +179,52 @@ TEST(OnlineConfig, TyposAndBadSectionsAreErrorsNamingTheKey) {
   EXPECT_NE(message(ctrl + "safety: {perception_timeout_s: 0}\n").find("perception_timeout_s"), std::string::npos);
   EXPECT_NE(message("goal: {hold: true}\n").find("controller"), std::string::npos);
   EXPECT_EQ(message(ctrl + "cameras: [{bogus: 1}]\npeople: 3\njudge: {}\n"), "no error");  // simulation-only: ignored
+}
+
+TEST(SafetySection, ReadsEveryKeyOfTheSupervisorsListIntoItsMember) {
+  // The `safety:` section's reader (readSafetySpec, for scenarios and online configurations
+  // alike), given every key of SafetyConfig that YAML has, each a valid value other than its
+  // default, accepts them all (no unknown key, validate() passes) and returns each value in
+  // its own member.
+  SafetyConfig written;  // the values of the text
+  std::string text;
+  int keys = 0;
+  forEachYamlField<SafetyConfig>([&](const auto& f) {
+    using M = std::remove_cvref_t<decltype(written.*(f.member))>;
+    const std::string key(f.yamlKey());
+    M& v = written.*(f.member);
+    if constexpr (std::is_same_v<M, bool>) {
+      v = !v;
+      text += key + ": " + (v ? "true" : "false") + "\n";
+    } else if constexpr (std::is_integral_v<M>) {
+      v = static_cast<M>(v + 1);
+      text += key + ": " + std::to_string(v) + "\n";
+    } else {
+      static_assert(std::is_floating_point_v<M>, "a SafetyConfig field of another type: give it a value here");
+      if (!std::isfinite(v)) ADD_FAILURE() << key << ": the default " << v << " has no finite value to double";
+      v = v == 0 ? 0.1 : 2 * v;
+      char number[32];
+      std::snprintf(number, sizeof number, "%.17g", v);
+      text += key + ": " + number + "\n";
+    }
+    ++keys;
+  });
+  ASSERT_GT(keys, 0);
+
+  SafetySpec s;
+  ASSERT_NO_THROW(s = setik::detail::readSafetySpec(setik::detail::YamlReader(
+                      setik::detail::parseYamlText(text, "test.yaml"), "test.yaml", "safety")))
+      << text;
+  forEachYamlField<SafetyConfig>([&](const auto& f) {
+    using M = std::remove_cvref_t<decltype(written.*(f.member))>;
+    const M& got = s.supervisor.*(f.member);
+    const M& want = written.*(f.member);
+    if constexpr (std::is_floating_point_v<M>) {
+      EXPECT_DOUBLE_EQ(got, want) << "safety." << f.yamlKey() << " in\n" << text;
+    } else {
+      EXPECT_EQ(got, want) << "safety." << f.yamlKey() << " in\n" << text;
+    }
+  });
 }
 
 TEST(ControlLoop, NoCommandFromAStaleJointState) {

@@ -15,11 +15,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "setik/error.hpp"
 #include "setik/perception/obstacle_fusion.hpp"
 #include "setik/perception/occlusion_map.hpp"
+#include "setik/simd.hpp"
 #include "setik/sim/simulated_camera.hpp"
 
 using namespace setik;
@@ -713,4 +716,122 @@ TEST(OcclusionMap, KinectStaticEdgesAreNoForegroundAndAPersonIs) {
       }
   EXPECT_GT(foreground, 20);
   EXPECT_GT(next_to_person, 5);
+}
+
+// Every SIMD level the CPU supports gives the SSE2 level's map (the pixel kernels markEdges,
+// classifyPixels and min4 dispatch on simdLevel()): the same frames — a static scene with
+// noise within the tolerance and returns missing, not finite, negative or beyond the range;
+// the arm (mask, virtual depth) growing over a person's hand; the person's body in view — give
+// the same per-camera and fused cells, memory, seen surfaces and queries, frame by frame. The
+// image is 509 × 421: neither a row nor the frame is a whole number of lanes, so the kernels'
+// scalar tails run too.
+TEST(OcclusionMap, EverySimdLevelGivesTheSse2Map) {
+  const CameraModel cam(509, 421, 366.38, 367.14, 252.65, 202.48);
+  const OcclusionMapOptions o = boxOptions();
+  struct Frame {
+    DepthImage depth, virt;
+    MaskImage mask;
+  };
+  std::vector<Frame> frames;
+  std::uint64_t seed = 4242;
+  auto next = [&] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<std::uint32_t>(seed >> 32);
+  };
+  // A table (static from the first frame) left of the arm; from frame 1 a person: the hand just
+  // right of the arm, which covers it from frame 5, and the body farther right, in view.
+  const Disc table{130, 204, 60, 1.4}, hand{340, 204, 12, 1.5}, body{420, 204, 25, 1.6};
+  for (int f = 0; f < 8; ++f) {
+    const Disc arm{256 + 6.0 * f, 204, 50 + 4.0 * f, 1.0};
+    std::vector<Disc> scene = {table};
+    if (f > 0) scene.insert(scene.end(), {hand, body});
+    scene.push_back(arm);  // drawn last: in front of the hand
+    Frame fr{frame(cam, 1.9, scene), DepthImage(cam.width(), cam.height(), 0.0f), maskOf(cam, {arm})};
+    for (std::size_t p = 0; p < fr.depth.size(); ++p) {
+      if (fr.mask.data[p]) fr.virt.data[p] = 0.95f;
+      const std::uint32_t r = next();
+      float& d = fr.depth.data[p];
+      d += 0.01f * (static_cast<float>(r % 2001) / 1000.0f - 1.0f);  // ±1 cm: within the tolerance
+      if ((r >> 12) % 61 != 0) continue;
+      switch ((r >> 20) % 5) {  // about one pixel in 61 without a valid return
+        case 0: d = 0.0f; break;
+        case 1: d = std::numeric_limits<float>::quiet_NaN(); break;
+        case 2: d = std::numeric_limits<float>::infinity(); break;
+        case 3: d = -d; break;
+        default: d = 5.0f; break;  // beyond the range
+      }
+    }
+    frames.push_back(std::move(fr));
+  }
+  struct Snapshot {  // one frame's map, as far as the public API shows it
+    std::vector<std::uint8_t> camera_cell, cell, possible, surface;
+    std::vector<double> queries;
+  };
+  const std::vector<Eigen::Vector3d> points = {Eigen::Vector3d(0.0, 0.0, 1.3), Eigen::Vector3d(0.35, 0.1, 1.5),
+                                               Eigen::Vector3d(-0.45, 0.0, 1.6), Eigen::Vector3d(0.8, -0.2, 1.0)};
+  auto run = [&] {
+    OcclusionMap map(o, 1);
+    std::vector<Snapshot> out;
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      map.observe(0, cam, Eigen::Isometry3d::Identity(), frames[f].depth, frames[f].mask, frames[f].virt, 0.5, 4.5);
+      map.update(static_cast<double>(f) / 30.0);
+      Snapshot s;
+      for (int k = 0; k < map.nz(); ++k)
+        for (int j = 0; j < map.ny(); ++j)
+          for (int i = 0; i < map.nx(); ++i) {
+            s.camera_cell.push_back(map.cameraCell(0, i, j, k));
+            s.cell.push_back(map.cell(i, j, k));
+            s.possible.push_back(map.possible(i, j, k) ? 1 : 0);
+            s.surface.push_back(map.seenSurface(i, j, k) ? 1 : 0);
+          }
+      for (const Eigen::Vector3d& p : points) {
+        const OcclusionMap::Nearest n = map.nearestUnknown(p, 0.3);
+        s.queries.insert(s.queries.end(), {n.found ? 1.0 : 0.0, n.distance_m, n.p_B.x(), n.p_B.y(), n.p_B.z(),
+                                           map.unseenFraction(p, 0.3)});
+      }
+      out.push_back(std::move(s));
+    }
+    return out;
+  };
+  const SimdLevel level_before = simdLevel();
+  setSimdLevel(SimdLevel::Sse2);
+  const std::vector<Snapshot> sse2 = run();
+  // Not a comparison of empty maps: every class occurs, the memory holds hidden space (the
+  // hand behind the arm), the body is a seen surface.
+  long counts[5] = {0, 0, 0, 0, 0}, possible_hidden = 0, surface = 0;
+  for (const Snapshot& s : sse2)
+    for (std::size_t v = 0; v < s.cell.size(); ++v) {
+      ++counts[s.camera_cell[v]];
+      possible_hidden += s.cell[v] == OcclusionMap::kHidden && s.possible[v];
+      surface += s.surface[v];
+    }
+  for (int c = 0; c < 5; ++c) EXPECT_GT(counts[c], 20) << "class " << c;
+  EXPECT_GT(possible_hidden, 0);
+  EXPECT_GT(surface, 0);
+
+  const OcclusionMap grid(o, 1);
+  const std::size_t nx = static_cast<std::size_t>(grid.nx()), ny = static_cast<std::size_t>(grid.ny());
+  for (SimdLevel level : {SimdLevel::Avx, SimdLevel::Avx512}) {
+    if (level > simdSupported()) continue;
+    setSimdLevel(level);
+    const std::vector<Snapshot> got = run();
+    EXPECT_EQ(got.size(), sse2.size());
+    for (std::size_t f = 0; f < std::min(got.size(), sse2.size()); ++f) {
+      auto expectSame = [&](const char* what, const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+        EXPECT_EQ(a.size(), b.size()) << what;
+        std::size_t diff = 0, first = 0;
+        for (std::size_t v = 0; v < std::min(a.size(), b.size()); ++v)
+          if (a[v] != b[v] && diff++ == 0) first = v;
+        EXPECT_EQ(diff, 0u) << what << ", " << toString(level) << ", frame " << f << ": first at voxel ("
+                            << first % nx << ", " << first / nx % ny << ", " << first / (nx * ny) << "): "
+                            << int(a[first]) << ", sse2 " << int(b[first]);
+      };
+      expectSame("camera cell", got[f].camera_cell, sse2[f].camera_cell);
+      expectSame("cell", got[f].cell, sse2[f].cell);
+      expectSame("possible", got[f].possible, sse2[f].possible);
+      expectSame("seen surface", got[f].surface, sse2[f].surface);
+      EXPECT_EQ(got[f].queries, sse2[f].queries) << toString(level) << ", frame " << f;
+    }
+  }
+  setSimdLevel(level_before);
 }

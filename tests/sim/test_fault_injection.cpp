@@ -18,6 +18,7 @@
 #include "setik/error.hpp"
 #include "setik/sim/scenario_loader.hpp"
 #include "setik/sim/simulation_run.hpp"
+#include "support/bad_input.hpp"
 
 namespace setik::sim {
 namespace {
@@ -388,13 +389,10 @@ faults:
   EXPECT_DOUBLE_EQ(sc.faults.calibration.rotation_deg.z(), 2.0);
 
   auto expectError = [&](const std::string& extra, const std::string& needle) {
-    try {
-      loadScenarioFromString(text + extra, "inline.yaml", dir);
-      ADD_FAILURE() << "accepted: " << extra;
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("inline.yaml"), std::string::npos) << e.what();
-    }
+    SCOPED_TRACE(extra);
+    const std::string e = test_support::errorOf([&] { loadScenarioFromString(text + extra, "inline.yaml", dir); });
+    EXPECT_NE(e.find(needle), std::string::npos) << e;
+    EXPECT_NE(e.find("inline.yaml"), std::string::npos) << e;
   };
   expectError("faults: {drop_frames: {probability: 2}}\n", "faults.drop_frames.probability");
   expectError("faults: {dropframes: {probability: 0.1}}\n", "dropframes");

@@ -24,6 +24,7 @@
 #include "setik/error.hpp"
 #include "setik/sim/scenario_loader.hpp"
 #include "setik/sim/simulation_run.hpp"
+#include "support/bad_input.hpp"
 
 using namespace setik;
 using namespace setik::sim;
@@ -108,15 +109,10 @@ TEST(OcclusionCases, TwoCamerasCoverTheBlindSpotAndTheArmFinishes) {
 }
 
 TEST(OcclusionCases, ACameraPointedAwayIsRefusedAtLoadTime) {
-  try {
-    loadScenario(kData + "/camera_pointed_away.yaml");
-    FAIL() << "loaded";
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("camera_pointed_away.yaml"), std::string::npos) << m;
-    EXPECT_NE(m.find("cameras"), std::string::npos) << m;
-    EXPECT_NE(m.find("out of every camera's view"), std::string::npos) << m;
-  }
+  const std::string m = test_support::errorOf([] { loadScenario(kData + "/camera_pointed_away.yaml"); });
+  EXPECT_NE(m.find("camera_pointed_away.yaml"), std::string::npos) << m;
+  EXPECT_NE(m.find("cameras"), std::string::npos) << m;
+  EXPECT_NE(m.find("out of every camera's view"), std::string::npos) << m;
 }
 
 TEST(OcclusionCases, OutOfViewHoldsTheArmWhenTheLoaderIsBypassed) {

@@ -180,21 +180,12 @@ TEST(ScenarioLoader, BadValuesNameTheKey) {
 TEST(ScenarioLoader, NotYamlAndBrokenYaml) {
   TempDir dir;
   const std::string bin = dir.write("binary.yaml", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16));
-  try {
-    loadScenario(bin);
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("binary.yaml: is a binary file, not YAML"));
-  }
+  EXPECT_THAT(test_support::errorOf([&] { loadScenario(bin); }), HasSubstr("binary.yaml: is a binary file, not YAML"));
   EXPECT_THAT(errorOf(dir, "duration_s: [1, 2\nrobot: {", "broken.yaml"), HasSubstr("broken.yaml: not valid YAML: line"));
   EXPECT_THAT(errorOf(dir, "just some text\n", "text.yaml"), HasSubstr("text.yaml: is not a YAML mapping"));
   EXPECT_THAT(errorOf(dir, "", "empty.yaml"), HasSubstr("empty.yaml: is not a YAML mapping"));
-  try {
-    loadScenario((dir.path() / "nope.yaml").string());
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("nope.yaml: file not found"));
-  }
+  EXPECT_THAT(test_support::errorOf([&] { loadScenario((dir.path() / "nope.yaml").string()); }),
+              HasSubstr("nope.yaml: file not found"));
 }
 
 TEST(ScenarioLoader, MissingReferencedFiles) {

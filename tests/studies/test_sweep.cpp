@@ -14,6 +14,7 @@
 #include "setik/sim/scenario_loader.hpp"
 #include "setik/studies/sweep.hpp"
 #include "setik/studies/sweep_merge.hpp"
+#include "support/bad_input.hpp"
 #include "support/sweep_runs.hpp"
 
 namespace setik::sim {
@@ -220,12 +221,8 @@ TEST(SweepShards, MalformedJsonNamesTheKey) {
   const std::size_t at = text.find("\"stops\"");
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 7, "\"stopz\"");
-  try {
-    (void)sweepResultFromJson(text, "bad.json");
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "bad.json: per_run[0].stops: missing");
-  }
+  EXPECT_EQ(test_support::errorOf([&] { (void)sweepResultFromJson(text, "bad.json"); }),
+            "bad.json: per_run[0].stops: missing");
   EXPECT_THROW((void)sweepResultFromJson("[1, 2]", "x.json"), Error);
   EXPECT_THROW((void)sweepResultFromJson("{", "x.json"), Error);
 }

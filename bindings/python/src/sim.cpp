@@ -259,22 +259,10 @@ are numbers in run.log and names in log.csv; run.log_text gives the names.)doc")
 
 void bindSweep(py::module_& m) {
   py::class_<sim::SweepOptions> so(m, "SweepOptions", "Options of sweep() (the flags of `setik sweep`).");
+  // The schema's fields (schema/studies/sweep.yaml), then the member outside the list.
   Fields<sim::SweepOptions>(so)
-      .field("runs", &sim::SweepOptions::runs, "Number of variants (100).")
-      .field("seed", &sim::SweepOptions::seed, "Sweep seed; run i is a function of (seed, i).")
-      .field("min_speed_mps", &sim::SweepOptions::min_speed_mps, "Minimum approach speed [m/s].")
-      .field("max_speed_mps", &sim::SweepOptions::max_speed_mps, "Maximum approach speed [m/s].")
-      .field("duration_s", &sim::SweepOptions::duration_s, "Simulated seconds per run (0 = automatic).")
+      .all()
       .field("threads", &sim::SweepOptions::threads, "Runs in parallel.")
-      .field("lead_min_s", &sim::SweepOptions::lead_min_s, "Idle lead-in before the first motion, min [s].")
-      .field("lead_max_s", &sim::SweepOptions::lead_max_s, "Idle lead-in, max [s].")
-      .field("max_idle_s", &sim::SweepOptions::max_idle_s, "Longest idle segment kept [s].")
-      .field("every_motion_at_speed", &sim::SweepOptions::every_motion_at_speed, "Each segment peaks at the speed.")
-      .field("path_rotation_deg", &sim::SweepOptions::path_rotation_deg, "± rotation of the people's paths [deg].")
-      .field("path_shift_m", &sim::SweepOptions::path_shift_m, "± shift of the people's paths [m].")
-      .field("target_jitter_m", &sim::SweepOptions::target_jitter_m, "± jitter of every goal coordinate [m].")
-      .field("noise_scale_min", &sim::SweepOptions::noise_scale_min, "Camera noise scale, min.")
-      .field("noise_scale_max", &sim::SweepOptions::noise_scale_max, "Camera noise scale, max.")
       .finish();
   so.def("validate", &sim::SweepOptions::validate, "Raise setik.Error on a bad value.");
 

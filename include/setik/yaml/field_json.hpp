@@ -81,13 +81,10 @@ class JsonReader {
   // One value of a field list, by its type (a nested struct with a field list: an object).
   template <class M>
   void field(const json& obj, const std::string& path, const std::string& key, M& out) const;
-  // Every field of T from the object `obj` at `path` (with per_run false, those marked
-  // per_run are not read).
+  // Every field of T from the object `obj` at `path`.
   template <HasFields T>
-  void fields(const json& obj, const std::string& path, T& out, bool per_run = true) const {
-    forEachField<T>([&](const auto& f) {
-      if (per_run || !f.per_run) field(obj, path, std::string(f.key), out.*(f.member));
-    });
+  void fields(const json& obj, const std::string& path, T& out) const {
+    forEachField<T>([&](const auto& f) { field(obj, path, std::string(f.key), out.*(f.member)); });
   }
 
  private:
